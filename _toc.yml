@@ -28,9 +28,9 @@ parts:
   - caption: The verdict
     numbered: true
     chapters:
-      - file: notebooks/12_audit
-      - file: notebooks/13_comparison
-      - file: notebooks/14_verdict
+      - file: notebooks/16_audit
+      - file: notebooks/17_comparison
+      - file: notebooks/18_verdict
   - caption: Reference
     chapters:
       - file: book/glossary

@@ -81,6 +81,7 @@ dependencies:
       - latexcodec==3.0.1
       - lazy-importer==0.1.0
       - linkify-it-py==2.2.0
+      - llvmlite==0.50.0
       - loguru==0.8.0
       - markdown-it-py==3.0.0
       - MarkupSafe==3.0.4
@@ -100,6 +101,7 @@ dependencies:
       - nbformat==5.11.1
       - nest-asyncio2==1.7.4
       - notebook_shim==0.2.4
+      - numba==0.68.1
       - numpy-quaternion==2024.0.13
       - numpy==2.4.6
       - overrides==7.7.0

@@ -63,9 +63,9 @@ CHAPTERS = {
     "ch-rotating-quaternions": "09_rotating_with_quaternions",
     "ch-slerp": "10_slerp",
     "ch-conventions": "11_conventions",
-    "ch-audit": "12_audit",
-    "ch-comparison": "13_comparison",
-    "ch-verdict": "14_verdict",
+    "ch-audit": "16_audit",
+    "ch-comparison": "17_comparison",
+    "ch-verdict": "18_verdict",
 }
 #: The book's labelled sections (the ``(sec-...)=`` label above each ``##`` heading of a chapter),
 #: with the chapter each belongs to. Labels are global across the book.
