@@ -29,7 +29,18 @@ def test_environment_yml_matches_the_lock():
 
 
 @pytest.mark.parametrize(
-    "name", ["numpy", "sympy", "matplotlib", "pyvista", "jupyter-book", "myst-nb", "scipy", "numba", "llvmlite"]
+    "name",
+    [
+        "numpy",
+        "sympy",
+        "matplotlib",
+        "pyvista",
+        "jupyter-book",
+        "myst-nb",
+        "scipy",
+        "numba",
+        "llvmlite",
+    ],
 )
 def test_installed_versions_are_the_locked_ones(name):
     pins = dict(PIN.match(p).groups() for p in sync_environment.lock_pins())
