@@ -55,6 +55,12 @@ from ._quaternion import (
 from ._random import random_quaternion, random_rotation_matrix
 from ._validation import GimbalLockWarning
 
+# isort: split
+# Parametrizations: Gibbs vectors, modified Rodrigues parameters, the Cayley transform.
+from ._cayley import CAYLEY_TRACE_TOL, SKEW_RTOL, cayley_from_matrix, matrix_from_cayley
+from ._gibbs import GIBBS_W_TOL, gibbs_from_quaternion, quaternion_from_gibbs
+from ._mrp import mrp_from_quaternion, mrp_shadow, quaternion_from_mrp
+
 __all__ = [
     "LOCK_TOL",
     "ROTATION_ATOL",
@@ -93,4 +99,17 @@ __all__ = [
     "rotation_vector_from_matrix",
     "rotation_vector_from_quaternion",
     "slerp",
+]
+
+__all__ += [
+    "CAYLEY_TRACE_TOL",
+    "GIBBS_W_TOL",
+    "SKEW_RTOL",
+    "cayley_from_matrix",
+    "gibbs_from_quaternion",
+    "matrix_from_cayley",
+    "mrp_from_quaternion",
+    "mrp_shadow",
+    "quaternion_from_gibbs",
+    "quaternion_from_mrp",
 ]
