@@ -43,6 +43,7 @@ bibtex_bibfiles:
   - book/bib/euler-gimbal.bib
   - book/bib/interpolation.bib
   - book/bib/objects-transforms.bib
+  - book/bib/parametrizations.bib
   - book/bib/rotating-conventions.bib
 
 latex:
