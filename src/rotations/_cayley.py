@@ -124,8 +124,8 @@ def cayley_from_matrix(R: ArrayLike, *, validate: bool = True, atol: float = ROT
     ------
     ValueError
         NaN/inf, wrong trailing shape, a matrix that is not a rotation (with ``validate``), or a
-        half turn: ``1 + trace R`` at most :data:`CAYLEY_TRACE_TOL`, where ``R + I`` is singular
-        (the message gives the trace that came and where).
+        half turn: ``1 + trace R`` at most ``rotations.CAYLEY_TRACE_TOL``, where ``R + I`` is
+        singular (the message gives the trace that came and where).
     """
     Ra = as_float_array(R, "R", (3, 3), "rotation matrix")
     flat = Ra.reshape(-1, 3, 3)

@@ -43,7 +43,7 @@ def gibbs_from_quaternion(q: ArrayLike) -> F64:
     ------
     ValueError
         Zero quaternion, NaN/inf, wrong trailing shape, or a half turn: ``|w|`` of the unit
-        quaternion at most :data:`GIBBS_W_TOL`, where ``g`` is infinite (the message gives the
+        quaternion at most ``rotations.GIBBS_W_TOL``, where ``g`` is infinite (the message gives the
         ``w`` that came and where).
     """
     qa = as_float_array(q, "q", (4,), "quaternion")

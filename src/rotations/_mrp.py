@@ -3,7 +3,7 @@
 Convention: Hamilton quaternions (ij = k) stored scalar-first ``(w, x, y, z)``, active rotations
 of column vectors, radians.  The MRP vector of ``q = (w, v)`` is ``p = v / (1 + w)``, which is
 ``tan(θ/4) n`` for ``q = (cos(θ/2), sin(θ/2) n)``.  ``q`` and ``-q`` give two vectors for one
-rotation: ``p`` and its *shadow* ``-p / |p|^2``.  As :meth:`scipy.spatial.transform.Rotation.as_mrp`
+rotation: ``p`` and its *shadow* ``-p / |p|^2``.  As ``scipy.spatial.transform.Rotation.as_mrp``
 does, :func:`mrp_from_quaternion` returns the one with ``|p| <= 1`` (from ``w >= 0``).
 """
 
@@ -58,7 +58,7 @@ def quaternion_from_mrp(p: ArrayLike) -> F64:
     Convention: scalar-first Hamilton quaternion, active rotation by ``θ = 4 atan|p|`` about
     ``p / |p|``.  Any finite ``p`` is accepted, including the shadow set ``|p| > 1`` (whose
     formula gives ``w < 0``); the result is the representative with ``w >= 0`` (at ``|p| = 1``,
-    the first non-zero component positive), so ``p`` and :func:`mrp_shadow` of ``p`` give the
+    the first non-zero component positive), so ``p`` and ``mrp_shadow(p)`` give the
     same quaternion.  Vectors with ``|p| > 1`` are switched to their shadow before the formula is
     evaluated, so large ``|p|`` neither overflows nor loses accuracy.
 
@@ -94,7 +94,7 @@ def quaternion_from_mrp(p: ArrayLike) -> F64:
 def mrp_shadow(p: ArrayLike) -> F64:
     """The shadow MRP vector ``-p / |p|^2``: the same rotation, from ``-q`` instead of ``q``.
 
-    Convention: as :func:`mrp_from_quaternion`.  The switch maps the ball ``|p| < 1`` onto the
+    Convention: as ``mrp_from_quaternion``.  The switch maps the ball ``|p| < 1`` onto the
     outside ``|p| > 1`` and back, and fixes the unit sphere up to sign (``-p``, the same half
     turn).  Switching to the shadow whenever ``|p| > 1`` keeps a trajectory of MRPs bounded by 1,
     away from the singular point at infinity (the full turn ``q = -1``).
