@@ -94,3 +94,8 @@ __all__ = [
     "rotation_vector_from_quaternion",
     "slerp",
 ]
+
+# The quaternion logarithm, exponential and power (used by slerp's power form and the splines).
+from ._quaternion_exp import quaternion_exp, quaternion_log, quaternion_power
+
+__all__ += ["quaternion_exp", "quaternion_log", "quaternion_power"]

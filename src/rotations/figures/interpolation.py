@@ -21,6 +21,7 @@ from .. import (
     nearest_rotation_matrix,
     nlerp,
     quaternion_angle_distance,
+    quaternion_exp,
     quaternion_from_axis_angle,
     quaternion_from_euler,
     quaternion_from_matrix,
@@ -456,8 +457,8 @@ def small_angle_errors(
     for omega in np.asarray(omegas, dtype=float):
         axis = rng.normal(size=3)
         axis /= np.linalg.norm(axis)
-        q0 = spl.quaternion_exp(rng.normal(size=3))
-        q1 = quaternion_multiply(q0, spl.quaternion_exp(omega * axis))
+        q0 = quaternion_exp(rng.normal(size=3))
+        q1 = quaternion_multiply(q0, quaternion_exp(omega * axis))
         with np.errstate(all="ignore"):
             got = formula(q0, q1, t)
         ref = slerp(q0, q1, t)

@@ -170,3 +170,18 @@ __all__ = [
     "vector_symbols",
     "vee",
 ]
+
+# Squad's C¹ condition and the cumulative B-spline basis (the chapter on splines).
+from .splines import (
+    CumulativeBasis,
+    SquadC1,
+    cumulative_bspline_basis_uniform,
+    squad_c1_solution,
+)
+
+__all__ += [
+    "CumulativeBasis",
+    "SquadC1",
+    "cumulative_bspline_basis_uniform",
+    "squad_c1_solution",
+]
