@@ -105,7 +105,7 @@ def continuity_table(jumps: dict[str, dict[bool, F64]], misses: dict[str, F64]) 
     ]  # fmt: skip
     return html_table(
         ["scheme", "jump, equal times (rad/s)", "jump, unequal times (rad/s)",
-         "largest miss of a key (°)"],
+         "largest miss of a key, unequal times (°)"],
         rows,
     )  # fmt: skip
 
