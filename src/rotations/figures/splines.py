@@ -169,7 +169,7 @@ def paths_scene(n_frames: int = 61, spacing: float = 2.3) -> Scene:
     t, runs = sample(False, (CAMERA_TIMES[-1] - CAMERA_TIMES[0]) / (n_frames - 1))
     names = list(runs)
     offsets = {
-        n: np.array([0.0, spacing * (len(names) // 2 - k), 0.0]) for k, n in enumerate(names)
+        n: np.array([0.0, spacing * (k - len(names) // 2), 0.0]) for k, n in enumerate(names)
     }
     scene = Scene(
         alt="Five small cameras in a row, each turning through the same seven keyframed "
@@ -178,11 +178,11 @@ def paths_scene(n_frames: int = 61, spacing: float = 2.3) -> Scene:
         "show the grey one turning sharp corners at the keys and the others rounding them; "
         "the green trail passes beside the black key marks instead of through them.",
         caption="The camera path with unequal key times, five ways (piecewise slerp, squad, "
-        "timed squad, Bézier, B-spline, in the order of the text). Each trail is traced by a "
+        "timed squad, Bézier, B-spline, from left to right). Each trail is traced by a "
         "point one unit ahead of the lens; black ticks mark where the keys put it. Press "
         "Play; drag to turn.",
         height=420,
-        view_direction=(1.8, 0.2, 1.0),
+        view_direction=(2.0, 0.0, 0.9),
     )
     mesh = camera_mesh()
     tip = np.array([1.2, 0.0, 0.0])
