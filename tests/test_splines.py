@@ -332,7 +332,7 @@ def test_de_casteljau_on_a_great_circle_is_slerp() -> None:
         (lambda: spl.cumulative_bspline(np.zeros((3, 4)), 1.0), "non-zero"),
         (lambda: spl.bezier_spline(np.ones((1, 4)), 0.0), "n >= 2"),
         (lambda: spl.timed_squad_spline(np.ones((3, 4, 1)), 0.0), "shape"),
-        (lambda: spl.de_casteljau(np.ones((1, 4)), 0.5), "m >= 1"),
+        (lambda: spl.de_casteljau(np.ones((1, 4)), 0.5), "N >= 2"),
         (lambda: spl.velocity_jumps(spl.squad_spline, _walk(), eps=0.5), "eps"),
         (lambda: spl.velocity_jumps(spl.squad_spline, _walk(2)), "n >= 3"),
         (lambda: spl.angular_acceleration(np.ones((2, 4)), 0.1), "n >= 3"),

@@ -406,13 +406,13 @@ def bezier_control_points(keys: ArrayLike, times: ArrayLike | None = None) -> F6
 def de_casteljau(control: ArrayLike, h: ArrayLike) -> F64:
     """Spherical Bézier curve by de Casteljau's construction with slerp (Shoemake 1985).
 
-    Each round replaces the ``m + 1`` points by the ``m`` points
+    Each round replaces the ``N`` points by the ``N - 1`` points
     ``slerp(p_k, p_{k+1}; h)`` (as given, :func:`slerp_no_flip`) until one is left.
 
     Parameters
     ----------
-    control : array_like, shape (..., m + 1, 4)
-        Control quaternions, ``m >= 1``.
+    control : array_like, shape (..., N, 4)
+        Control quaternions, ``N >= 2`` (a curve of degree ``N - 1``).
     h : array_like, shape (...)
         Curve parameters in ``[0, 1]``; broadcast with the leading axes of ``control``.
 
@@ -423,7 +423,7 @@ def de_casteljau(control: ArrayLike, h: ArrayLike) -> F64:
     """
     pts = _unit(control, "control")
     if pts.ndim < 2 or pts.shape[-2] < 2:
-        raise ValueError(f"control must have shape (..., m + 1, 4) with m >= 1, got {pts.shape}")
+        raise ValueError(f"control must have shape (..., N, 4) with N >= 2, got {pts.shape}")
     ha = as_float_array(h, "h", (), "curve parameter")[..., None]
     while pts.shape[-2] > 1:
         pts = slerp_no_flip(pts[..., :-1, :], pts[..., 1:, :], ha)
@@ -605,8 +605,9 @@ def angular_acceleration(q: ArrayLike, dt: float) -> F64:
 
     Returns
     -------
-    alpha : ndarray, shape (..., n - 2, 3)
-        Angular acceleration at the interior samples, radians per unit time squared.
+    alpha : ndarray, shape (..., m, 3)
+        Angular acceleration at the ``m = n - 2`` interior samples, radians per unit time
+        squared.
     """
     omega = angular_velocity(q, dt)
     if omega.shape[-2] < 2:
@@ -639,8 +640,8 @@ def velocity_jumps(
 
     Returns
     -------
-    jumps : ndarray, shape (n - 2,)
-        ``|ω(t_i⁺) - ω(t_i⁻)|`` at the interior keys, radians per unit time.
+    jumps : ndarray, shape (m,)
+        ``|ω(t_i⁺) - ω(t_i⁻)|`` at the ``m = n - 2`` interior keys, radians per unit time.
     """
     q = _keys(keys)
     if len(q) < 3:
