@@ -29,6 +29,7 @@ parts:
     numbered: true
     chapters:
       - file: notebooks/12_parametrizations
+      - file: notebooks/13_splines
   - caption: The verdict
     numbered: true
     chapters:

@@ -15,6 +15,7 @@ and returns float64 arrays.  Bad input raises :class:`ValueError`.
 Importing this package imports numpy only.
 """
 
+from ._cayley import CAYLEY_TRACE_TOL, SKEW_RTOL, cayley_from_matrix, matrix_from_cayley
 from ._euler import (
     LOCK_TOL,
     euler_from_matrix,
@@ -22,6 +23,7 @@ from ._euler import (
     matrix_from_euler,
     quaternion_from_euler,
 )
+from ._gibbs import GIBBS_W_TOL, gibbs_from_quaternion, quaternion_from_gibbs
 from ._interpolation import euler_lerp, matrix_lerp, nlerp, slerp
 from ._matrix import (
     ROTATION_ATOL,
@@ -36,6 +38,7 @@ from ._matrix import (
     quaternion_from_matrix,
     rotation_vector_from_matrix,
 )
+from ._mrp import mrp_from_quaternion, mrp_shadow, quaternion_from_mrp
 from ._quaternion import (
     axis_angle_from_quaternion,
     compose_quaternions,
@@ -52,64 +55,59 @@ from ._quaternion import (
     rotate_vectors,
     rotation_vector_from_quaternion,
 )
+from ._quaternion_exp import quaternion_exp, quaternion_log, quaternion_power
 from ._random import random_quaternion, random_rotation_matrix
 from ._validation import GimbalLockWarning
 
-# isort: split
-# Parametrizations: Gibbs vectors, modified Rodrigues parameters, the Cayley transform.
-from ._cayley import CAYLEY_TRACE_TOL, SKEW_RTOL, cayley_from_matrix, matrix_from_cayley
-from ._gibbs import GIBBS_W_TOL, gibbs_from_quaternion, quaternion_from_gibbs
-from ._mrp import mrp_from_quaternion, mrp_shadow, quaternion_from_mrp
-
 __all__ = [
+    "CAYLEY_TRACE_TOL",
+    "GIBBS_W_TOL",
     "LOCK_TOL",
     "ROTATION_ATOL",
+    "SKEW_RTOL",
     "GimbalLockWarning",
     "axis_angle_from_matrix",
     "axis_angle_from_quaternion",
+    "cayley_from_matrix",
     "compose_quaternions",
     "elementary_matrix",
     "euler_from_matrix",
     "euler_from_quaternion",
     "euler_lerp",
+    "gibbs_from_quaternion",
     "identity_matrix",
     "identity_quaternion",
     "is_rotation_matrix",
     "matrix_from_axis_angle",
+    "matrix_from_cayley",
     "matrix_from_euler",
     "matrix_from_quaternion",
     "matrix_from_rotation_vector",
     "matrix_lerp",
+    "mrp_from_quaternion",
+    "mrp_shadow",
     "nearest_rotation_matrix",
     "nlerp",
     "quaternion_angle_distance",
     "quaternion_canonical",
     "quaternion_conjugate",
+    "quaternion_exp",
     "quaternion_from_axis_angle",
     "quaternion_from_euler",
+    "quaternion_from_gibbs",
     "quaternion_from_matrix",
+    "quaternion_from_mrp",
     "quaternion_from_rotation_vector",
     "quaternion_inverse",
+    "quaternion_log",
     "quaternion_multiply",
     "quaternion_norm",
     "quaternion_normalize",
+    "quaternion_power",
     "random_quaternion",
     "random_rotation_matrix",
     "rotate_vectors",
     "rotation_vector_from_matrix",
     "rotation_vector_from_quaternion",
     "slerp",
-]
-
-__all__ += [
-    "CAYLEY_TRACE_TOL",
-    "GIBBS_W_TOL",
-    "SKEW_RTOL",
-    "cayley_from_matrix",
-    "gibbs_from_quaternion",
-    "matrix_from_cayley",
-    "mrp_from_quaternion",
-    "mrp_shadow",
-    "quaternion_from_gibbs",
-    "quaternion_from_mrp",
 ]
