@@ -94,3 +94,16 @@ __all__ = [
     "rotation_vector_from_quaternion",
     "slerp",
 ]
+
+# Estimation, averaging, shortest arc and swing-twist (compiled kernels imported lazily).
+from ._alignment import align_vectors, quaternion_from_two_vectors
+from ._averaging import geodesic_mean_quaternion, mean_quaternion
+from ._swing_twist import swing_twist
+
+__all__ += [
+    "align_vectors",
+    "geodesic_mean_quaternion",
+    "mean_quaternion",
+    "quaternion_from_two_vectors",
+    "swing_twist",
+]
