@@ -40,6 +40,7 @@ bibtex_bibfiles:
   - book/bib/audit.bib
   - book/bib/axis-angle-algebra.bib
   - book/bib/comparison.bib
+  - book/bib/estimation.bib
   - book/bib/euler-gimbal.bib
   - book/bib/interpolation.bib
   - book/bib/objects-transforms.bib

@@ -131,8 +131,9 @@ def align_vectors(
     * ``"davenport"``: the unit eigenvector of the largest eigenvalue of Davenport's 4x4 ``K``
       (``qᵀ K q = tr(R(q) Bᵀ)``);
     * ``"quest"``: Shuster's QUEST, Newton's method on the characteristic quartic of ``K`` from
-      the upper bound ``Σ wᵢ |aᵢ| |bᵢ|``, then ``q ∝ (γ, (αI + βS + S²) z)``, with one sequential
-      rotation of the ``b`` frame by π when the scalar part comes out below 0.1.
+      the upper bound ``Σ wᵢ |aᵢ| |bᵢ|``, then ``q ∝ (γ, (αI + βS + S²) z)`` evaluated in the
+      given ``b`` frame and in the frames turned by π about x, y and z (sequential rotations),
+      keeping the best conditioned of the four.
 
     Special case, as in scipy: a single pair (``a``, ``b`` of shape ``(3,)`` or ``(1, 3)``) has
     infinitely many optimal rotations; the smallest one, :func:`quaternion_from_two_vectors`

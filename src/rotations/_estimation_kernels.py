@@ -23,8 +23,6 @@ from ._jit import kernel
 
 #: Newton iterations QUEST allows itself on the characteristic quartic.
 QUEST_MAX_ITER = 50
-#: Scalar part below which QUEST re-solves in a frame turned by π (sequential rotations).
-QUEST_MIN_SCALAR = 0.1
 
 
 @kernel
@@ -90,9 +88,34 @@ def top_eigenvector(K):  # pragma: no cover - compiled
 
 
 @kernel
-def _quest_solve(B, lam0):  # pragma: no cover - compiled
-    """QUEST in the frame of ``B``: Newton on the quartic, then the adjugate formula."""
+def _quest_lambda(B, lam0):  # pragma: no cover - compiled
+    """Largest eigenvalue of K(B) by Newton's method on Shuster's quartic, from ``lam0``."""
     sigma = B[0, 0] + B[1, 1] + B[2, 2]
+    S, z, kappa, delta, Sz, S2z = _quest_terms(B)
+    zz = z[0] * z[0] + z[1] * z[1] + z[2] * z[2]
+    zSz = z[0] * Sz[0] + z[1] * Sz[1] + z[2] * Sz[2]
+    zS2z = Sz[0] * Sz[0] + Sz[1] * Sz[1] + Sz[2] * Sz[2]
+    ca = sigma * sigma - kappa
+    cb = sigma * sigma + zz
+    cc = delta + zSz
+    cd = zS2z
+    lam = lam0
+    for _ in range(QUEST_MAX_ITER):
+        lam2 = lam * lam
+        f = lam2 * lam2 - (ca + cb) * lam2 - cc * lam + (ca * cb + cc * sigma - cd)
+        fp = 4.0 * lam2 * lam - 2.0 * (ca + cb) * lam - cc
+        if fp == 0.0:
+            break
+        step = f / fp
+        lam -= step
+        if abs(step) <= 1e-15 * abs(lam0):
+            break
+    return lam
+
+
+@kernel
+def _quest_terms(B):  # pragma: no cover - compiled
+    """``S = B + Bᵀ``, ``z``, ``κ = tr adj S``, ``Δ = det S``, ``S z`` and ``S² z``."""
     S = np.empty((3, 3))
     for i in range(3):
         for j in range(3):
@@ -115,59 +138,58 @@ def _quest_solve(B, lam0):  # pragma: no cover - compiled
     for i in range(3):
         for j in range(3):
             S2z[i] += S[i, j] * Sz[j]
-    zz = z[0] * z[0] + z[1] * z[1] + z[2] * z[2]
-    zSz = z[0] * Sz[0] + z[1] * Sz[1] + z[2] * Sz[2]
-    zS2z = Sz[0] * Sz[0] + Sz[1] * Sz[1] + Sz[2] * Sz[2]
-    ca = sigma * sigma - kappa
-    cb = sigma * sigma + zz
-    cc = delta + zSz
-    cd = zS2z
-    lam = lam0
-    for _ in range(QUEST_MAX_ITER):
-        lam2 = lam * lam
-        f = lam2 * lam2 - (ca + cb) * lam2 - cc * lam + (ca * cb + cc * sigma - cd)
-        fp = 4.0 * lam2 * lam - 2.0 * (ca + cb) * lam - cc
-        if fp == 0.0:
-            break
-        step = f / fp
-        lam -= step
-        if abs(step) <= 1e-15 * abs(lam0):
-            break
+    return S, z, kappa, delta, Sz, S2z
+
+
+@kernel
+def _quest_vector(B, lam):  # pragma: no cover - compiled
+    """Un-normalised ``(γ, (αI + βS + S²) z)`` of K(B) at the eigenvalue ``lam``.
+
+    It is the first column of ``adj(λI − K)``, whose length is ``|q₀|`` times a factor that
+    does not depend on the frame: the longer it is, the better conditioned.
+    """
+    sigma = B[0, 0] + B[1, 1] + B[2, 2]
+    S, z, kappa, delta, Sz, S2z = _quest_terms(B)
     alpha = lam * lam - sigma * sigma + kappa
     beta = lam - sigma
-    gamma = (lam + sigma) * alpha - delta
     q = np.empty(4)
-    q[0] = gamma
+    q[0] = (lam + sigma) * alpha - delta
     for i in range(3):
         q[1 + i] = alpha * z[i] + beta * Sz[i] + S2z[i]
-    n = np.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3])
-    for i in range(4):
-        q[i] /= n
     return q
 
 
 @kernel
 def quest(B, lam0):  # pragma: no cover - compiled
-    """Shuster's QUEST, with one sequential rotation by π when the scalar part is small.
+    """Shuster's QUEST with sequential rotations: the best conditioned of four frames.
 
     ``lam0`` is the starting point of Newton's iteration, an upper bound of the largest
-    eigenvalue of ``K`` (``Σ wᵢ |aᵢ| |bᵢ|``).
+    eigenvalue of ``K`` (``Σ wᵢ |aᵢ| |bᵢ|``). The eigenvalue does not depend on the frame; the
+    closed-form eigenvector is computed in the given ``b`` frame and in the frames turned by π
+    about x, y and z (``b' = Rᵢ b``, ``B' = B Rᵢ``, ``q = q' ⊗ eᵢ``), and the longest of the
+    four un-normalised vectors (the largest ``|q₀'|``) is kept.
     """
-    q = _quest_solve(B, lam0)
-    if abs(q[0]) >= QUEST_MIN_SCALAR:
-        return q
-    # Turn the b frame by π about the axis of the largest vector component: b' = Rᵢ b, so
-    # B' = B Rᵢ (Rᵢ diagonal) and q = q' ⊗ eᵢ.
-    i = 1 + np.argmax(np.abs(q[1:]))
-    Bp = B.copy()
-    for c in range(3):
-        if c != i - 1:
-            Bp[:, c] = -Bp[:, c]
-    p = _quest_solve(Bp, lam0)
+    lam = _quest_lambda(B, lam0)
+    best = _quest_vector(B, lam)
+    best_n = best[0] * best[0] + best[1] * best[1] + best[2] * best[2] + best[3] * best[3]
+    axis = 0
+    for i in range(1, 4):
+        Bp = B.copy()
+        for c in range(3):
+            if c != i - 1:
+                for r in range(3):
+                    Bp[r, c] = -Bp[r, c]
+        p = _quest_vector(Bp, lam)
+        pn = p[0] * p[0] + p[1] * p[1] + p[2] * p[2] + p[3] * p[3]
+        if pn > best_n:
+            best, best_n, axis = p, pn, i
+    p = best / np.sqrt(best_n)
     out = np.empty(4)
-    if i == 1:  # p ⊗ (0, 1, 0, 0)
+    if axis == 0:
+        out[:] = p
+    elif axis == 1:  # p ⊗ (0, 1, 0, 0)
         out[0], out[1], out[2], out[3] = -p[1], p[0], p[3], -p[2]
-    elif i == 2:  # p ⊗ (0, 0, 1, 0)
+    elif axis == 2:  # p ⊗ (0, 0, 1, 0)
         out[0], out[1], out[2], out[3] = -p[2], -p[3], p[0], p[1]
     else:  # p ⊗ (0, 0, 0, 1)
         out[0], out[1], out[2], out[3] = -p[3], p[2], -p[1], p[0]
@@ -271,6 +293,12 @@ def shortest_arc(u, v):  # pragma: no cover - compiled
         cx = uy * vz - uz * vy
         cy = uz * vx - ux * vz
         cz = ux * vy - uy * vx
+        # Remove the rounding component along u, which would tilt the axis by ~eps/|u × v|
+        # near antiparallel input.
+        cu = cx * ux + cy * uy + cz * uz
+        cx -= cu * ux
+        cy -= cu * uy
+        cz -= cu * uz
         cn = np.sqrt(cx * cx + cy * cy + cz * cz)
         sx, sy, sz = ux + vx, uy + vy, uz + vz
         dx, dy, dz = ux - vx, uy - vy, uz - vz
