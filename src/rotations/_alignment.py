@@ -34,9 +34,10 @@ def quaternion_from_two_vectors(a: ArrayLike, b: ArrayLike) -> F64:
     the vectors, computed as ``w = |â + b̂| / 2`` with the vector part of length ``|â − b̂| / 2``,
     which stays accurate near parallel and antiparallel input.
 
-    For exactly antiparallel vectors every axis perpendicular to ``a`` gives a smallest rotation
-    (a half turn); the one returned is about ``eₖ × â`` with ``k`` the index of the smallest
-    ``|âₖ|``, the axis scipy's ``align_vectors`` picks for a single pair.
+    For antiparallel vectors every axis perpendicular to ``a`` gives a smallest rotation (a half
+    turn); when ``|â × b̂| <= 1e-15`` and ``â · b̂ < 0`` the one returned is about ``eₖ × â``
+    with ``k`` the index of the smallest ``|âₖ|``, the axis scipy's ``align_vectors`` picks for a
+    single pair (and the identity when ``â · b̂ > 0``).
 
     Parameters
     ----------

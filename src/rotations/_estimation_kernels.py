@@ -21,6 +21,8 @@ import numpy as np
 
 from ._jit import kernel
 
+#: ``|û × v̂|`` at or below which the shortest arc treats unit vectors as (anti)parallel.
+PARALLEL_EPS = 1e-15
 #: Newton iterations QUEST allows itself on the characteristic quartic.
 QUEST_MAX_ITER = 50
 
@@ -91,7 +93,7 @@ def top_eigenvector(K):  # pragma: no cover - compiled
 def _quest_lambda(B, lam0):  # pragma: no cover - compiled
     """Largest eigenvalue of K(B) by Newton's method on Shuster's quartic, from ``lam0``."""
     sigma = B[0, 0] + B[1, 1] + B[2, 2]
-    S, z, kappa, delta, Sz, S2z = _quest_terms(B)
+    _, z, kappa, delta, Sz, _ = _quest_terms(B)
     zz = z[0] * z[0] + z[1] * z[1] + z[2] * z[2]
     zSz = z[0] * Sz[0] + z[1] * Sz[1] + z[2] * Sz[2]
     zS2z = Sz[0] * Sz[0] + Sz[1] * Sz[1] + Sz[2] * Sz[2]
@@ -149,7 +151,7 @@ def _quest_vector(B, lam):  # pragma: no cover - compiled
     does not depend on the frame: the longer it is, the better conditioned.
     """
     sigma = B[0, 0] + B[1, 1] + B[2, 2]
-    S, z, kappa, delta, Sz, S2z = _quest_terms(B)
+    _, z, kappa, delta, Sz, S2z = _quest_terms(B)
     alpha = lam * lam - sigma * sigma + kappa
     beta = lam - sigma
     q = np.empty(4)
@@ -280,10 +282,11 @@ def projected_matrix_mean_batch(R, w):  # pragma: no cover - compiled
 def shortest_arc(u, v):  # pragma: no cover - compiled
     """Unit quaternions ``(n, 4)`` of the smallest rotations taking unit ``u[i]`` to ``v[i]``.
 
-    ``w = |u + v| / 2`` and the vector part ``|u − v| / 2`` along ``u × v``: accurate near
-    parallel and antiparallel input. For exactly antiparallel input (``u × v = 0``,
-    ``u · v < 0``) the axis is ``eₖ × u`` normalised, with ``k`` the index of the smallest
-    ``|uₖ|`` (the choice scipy's ``align_vectors`` makes).
+    ``w = |u + v| / 2`` and the vector part ``|u − v| / 2`` along ``u × v`` (with its rounding
+    component along ``u`` removed): accurate near parallel and antiparallel input. When
+    ``|u × v| <= PARALLEL_EPS`` the vectors are parallel (identity) or antiparallel to rounding;
+    then the axis is ``eₖ × u`` normalised, with ``k`` the index of the smallest ``|uₖ|`` (the
+    choice scipy's ``align_vectors`` makes).
     """
     n = u.shape[0]
     out = np.empty((n, 4))
@@ -304,7 +307,7 @@ def shortest_arc(u, v):  # pragma: no cover - compiled
         dx, dy, dz = ux - vx, uy - vy, uz - vz
         half_sum = 0.5 * np.sqrt(sx * sx + sy * sy + sz * sz)
         half_diff = 0.5 * np.sqrt(dx * dx + dy * dy + dz * dz)
-        if cn > 0.0:
+        if cn > PARALLEL_EPS:
             f = half_diff / cn
             w, x, y, z = half_sum, f * cx, f * cy, f * cz
         elif ux * vx + uy * vy + uz * vz >= 0.0:
