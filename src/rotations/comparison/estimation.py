@@ -197,7 +197,7 @@ def ratio_interval(samples: dict[str, list[float]], a: str, b: str) -> tuple[flo
 
 
 def wahba_cost(
-    n_problems: int = 2000, n_vectors: int = 10, repeats: int = 7, min_time: float = 5e-3,
+    n_problems: int = 2000, n_vectors: int = 10, repeats: int = 9, min_time: float = 1e-2,
     seed: int = 1,
 ) -> dict:  # fmt: skip
     """Time the three compiled Wahba solvers side by side on the same problems.
@@ -279,7 +279,7 @@ def averaging_accuracy(
 
 
 def averaging_cost(
-    n_sets: int = 500, n_rotations: int = 50, repeats: int = 7, min_time: float = 5e-3,
+    n_sets: int = 500, n_rotations: int = 50, repeats: int = 9, min_time: float = 1e-2,
     seed: int = 3,
 ) -> dict:  # fmt: skip
     """Time the chordal mean both ways, compiled, each from its own representation.
