@@ -78,26 +78,6 @@ def _weights(weights: ArrayLike | None, n: int) -> F64:
     return np.ascontiguousarray(w)
 
 
-def profile_matrix(a: ArrayLike, b: ArrayLike, weights: ArrayLike | None = None) -> F64:
-    """Wahba's attitude profile matrix ``B = Σ wᵢ aᵢ bᵢᵀ``.
-
-    Convention: ``a ≈ R b``; the gain ``Σ wᵢ aᵢ · R bᵢ = tr(R Bᵀ)``.
-
-    Parameters
-    ----------
-    a, b : array_like, shape (n, 3)
-    weights : array_like, shape (n,), optional
-
-    Returns
-    -------
-    B : ndarray, shape (3, 3)
-    """
-    from . import _estimation_kernels as E
-
-    aa, ba, w = _pairs(a, b, weights)
-    return E.profile_matrix(aa, ba, w)
-
-
 def _pairs(a: ArrayLike, b: ArrayLike, weights: ArrayLike | None) -> tuple[F64, F64, F64]:
     aa = as_float_array(a, "a", (3,), "vector")
     ba = as_float_array(b, "b", (3,), "vector")

@@ -200,7 +200,7 @@ def joint_scene(wanted: ArrayLike, clamped: ArrayLike, labels: list[str]) -> Sce
         "<code>swing ⊗ clamp(twist)</code>. Both always point the same way; they part only while "
         "the wanted twist is beyond the limit. Press Play; drag to turn.",
         height=380,
-        view_direction=(1.2, -1.6, 0.9),
+        view_direction=(0.5, -1.2, 1.6),
     )
     limb = _limb()
     scene.add_mesh(pv.Sphere(radius=0.18, theta_resolution=16, phi_resolution=12),

@@ -77,7 +77,9 @@ class DavenportDerivation:
     closed_form : sympy.Matrix
         ``[[σ, zᵀ], [z, S − σI]]``.
     defect : sympy.Matrix
-        ``K − closed_form`` (the zero matrix) and ``gain − qᵀ K q`` is zero too.
+        ``K − closed_form``, expanded (the zero matrix).
+    form_defect : sympy.Expr
+        ``gain − qᵀ K q``, expanded (zero: the gain is exactly the quadratic form).
     """
 
     q: sp.Matrix
