@@ -15,6 +15,8 @@ and returns float64 arrays.  Bad input raises :class:`ValueError`.
 Importing this package imports numpy only.
 """
 
+from ._alignment import align_vectors, quaternion_from_two_vectors
+from ._averaging import geodesic_mean_quaternion, mean_quaternion
 from ._cayley import CAYLEY_TRACE_TOL, SKEW_RTOL, cayley_from_matrix, matrix_from_cayley
 from ._euler import (
     LOCK_TOL,
@@ -57,6 +59,7 @@ from ._quaternion import (
 )
 from ._quaternion_exp import quaternion_exp, quaternion_log, quaternion_power
 from ._random import random_quaternion, random_rotation_matrix
+from ._swing_twist import swing_twist
 from ._validation import GimbalLockWarning
 
 __all__ = [
@@ -66,6 +69,7 @@ __all__ = [
     "ROTATION_ATOL",
     "SKEW_RTOL",
     "GimbalLockWarning",
+    "align_vectors",
     "axis_angle_from_matrix",
     "axis_angle_from_quaternion",
     "cayley_from_matrix",
@@ -74,6 +78,7 @@ __all__ = [
     "euler_from_matrix",
     "euler_from_quaternion",
     "euler_lerp",
+    "geodesic_mean_quaternion",
     "gibbs_from_quaternion",
     "identity_matrix",
     "identity_quaternion",
@@ -84,6 +89,7 @@ __all__ = [
     "matrix_from_quaternion",
     "matrix_from_rotation_vector",
     "matrix_lerp",
+    "mean_quaternion",
     "mrp_from_quaternion",
     "mrp_shadow",
     "nearest_rotation_matrix",
@@ -98,6 +104,7 @@ __all__ = [
     "quaternion_from_matrix",
     "quaternion_from_mrp",
     "quaternion_from_rotation_vector",
+    "quaternion_from_two_vectors",
     "quaternion_inverse",
     "quaternion_log",
     "quaternion_multiply",
@@ -110,4 +117,5 @@ __all__ = [
     "rotation_vector_from_matrix",
     "rotation_vector_from_quaternion",
     "slerp",
+    "swing_twist",
 ]
