@@ -23,6 +23,12 @@ from ._euler import (
     quaternion_from_euler,
 )
 from ._interpolation import euler_lerp, matrix_lerp, nlerp, slerp
+from ._kinematics import (
+    angular_velocity_from_euler_rates,
+    angular_velocity_from_quaternion_rate,
+    integrate_angular_velocity,
+    quaternion_rate_from_angular_velocity,
+)
 from ._matrix import (
     ROTATION_ATOL,
     axis_angle_from_matrix,
@@ -53,12 +59,22 @@ from ._quaternion import (
     rotation_vector_from_quaternion,
 )
 from ._random import random_quaternion, random_rotation_matrix
+from ._so3 import (
+    hat,
+    left_jacobian,
+    left_jacobian_inverse,
+    right_jacobian,
+    right_jacobian_inverse,
+    vee,
+)
 from ._validation import GimbalLockWarning
 
 __all__ = [
     "LOCK_TOL",
     "ROTATION_ATOL",
     "GimbalLockWarning",
+    "angular_velocity_from_euler_rates",
+    "angular_velocity_from_quaternion_rate",
     "axis_angle_from_matrix",
     "axis_angle_from_quaternion",
     "compose_quaternions",
@@ -66,9 +82,13 @@ __all__ = [
     "euler_from_matrix",
     "euler_from_quaternion",
     "euler_lerp",
+    "hat",
     "identity_matrix",
     "identity_quaternion",
+    "integrate_angular_velocity",
     "is_rotation_matrix",
+    "left_jacobian",
+    "left_jacobian_inverse",
     "matrix_from_axis_angle",
     "matrix_from_euler",
     "matrix_from_quaternion",
@@ -87,10 +107,14 @@ __all__ = [
     "quaternion_multiply",
     "quaternion_norm",
     "quaternion_normalize",
+    "quaternion_rate_from_angular_velocity",
     "random_quaternion",
     "random_rotation_matrix",
+    "right_jacobian",
+    "right_jacobian_inverse",
     "rotate_vectors",
     "rotation_vector_from_matrix",
     "rotation_vector_from_quaternion",
     "slerp",
+    "vee",
 ]

@@ -11,11 +11,21 @@ operations it times), :mod:`.drift` (long chains of compositions in float32 and 
 Importing this package imports numpy only; :mod:`.counts` imports sympy when called.
 """
 
-from . import counts, drift, interpolation_quality, singularities, storage, timing, verdict
+from . import (
+    counts,
+    drift,
+    integration,
+    interpolation_quality,
+    singularities,
+    storage,
+    timing,
+    verdict,
+)
 
 __all__ = [
     "counts",
     "drift",
+    "integration",
     "interpolation_quality",
     "singularities",
     "storage",

@@ -1,0 +1,344 @@
+"""Kinematics of a turning body: quaternion rates and integrating angular velocity.
+
+Convention: Hamilton quaternions stored scalar-first ``(w, x, y, z)``, active rotations of column
+vectors, radians. A *body* angular velocity ``ω`` is expressed in the moving frame,
+``Ṙ = R [ω]x`` and ``q̇ = ½ q ⊗ (0, ω)``; a *world* one in the fixed frame,
+``Ṙ = [ω]x R`` and ``q̇ = ½ (0, ω) ⊗ q`` (Solà 2017, sec. 4).
+
+:func:`integrate_angular_velocity` steps a unit quaternion forward with ``ω`` held constant over
+each step (zeroth-order hold). The loop over steps is sequential, so it is a compiled kernel
+(:func:`rotations._jit.kernel`); the kernel computes in the dtype of its arrays, so the comparison
+chapter can run it in float32 as well.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from ._jit import kernel
+from ._quaternion import quaternion_normalize
+from ._validation import as_float_array, parse_seq
+
+F64 = NDArray[np.float64]
+
+__all__ = [
+    "FRAMES",
+    "METHODS",
+    "angular_velocity_from_euler_rates",
+    "angular_velocity_from_quaternion_rate",
+    "integrate_angular_velocity",
+    "quaternion_rate_from_angular_velocity",
+]
+
+#: The integration schemes, with the code the kernels use for each.
+METHODS = {"exact": 0, "euler": 1, "midpoint": 2, "rk4": 3}
+#: The frames an angular velocity can be expressed in, with their sign in the kernels.
+FRAMES = {"body": 1, "world": -1}
+
+
+def check_method(method: object) -> int:
+    """Kernel code of ``method``; ``ValueError`` naming the choices otherwise."""
+    if not isinstance(method, str) or method not in METHODS:
+        raise ValueError(f"method: expected one of {sorted(METHODS)}, got {method!r}")
+    return METHODS[method]
+
+
+def check_frame(frame: object) -> int:
+    """Kernel sign of ``frame``; ``ValueError`` naming the choices otherwise."""
+    if not isinstance(frame, str) or frame not in FRAMES:
+        raise ValueError(f"frame: expected 'body' or 'world', got {frame!r}")
+    return FRAMES[frame]
+
+
+def check_steps(omega: ArrayLike, dt: object) -> tuple[F64, float]:
+    """Validate an ``(n, 3)`` rate array and a positive finite time step."""
+    w = as_float_array(omega, "omega", (3,), "angular velocity")
+    if w.ndim != 2:
+        raise ValueError(
+            f"omega: angular velocity must have shape (n, 3), one row per step, got shape {w.shape}"
+        )
+    try:
+        h = float(dt)  # type: ignore[arg-type]
+    except (TypeError, ValueError):
+        raise ValueError(f"dt: expected a positive finite number, got {dt!r}") from None
+    if not (math.isfinite(h) and h > 0):
+        raise ValueError(f"dt: expected a positive finite number, got {dt!r}")
+    return w, h
+
+
+# ---- compiled kernels ----------------------------------------------------------------------
+
+
+@kernel
+def _qdot(w, x, y, z, a, b, c, s, half):
+    """``½ q ⊗ (0, ω)`` (s = 1) or ``½ (0, ω) ⊗ q`` (s = -1): ``(w', x', y', z')``."""
+    # q ⊗ (0, v) = (-u·v, w v + u × v); (0, v) ⊗ q = (-u·v, w v - u × v)
+    cx = y * c - z * b
+    cy = z * a - x * c
+    cz = x * b - y * a
+    return (
+        -half * (x * a + y * b + z * c),
+        half * (w * a + s * cx),
+        half * (w * b + s * cy),
+        half * (w * c + s * cz),
+    )
+
+
+@kernel
+def _integrate_quaternion(q0, omega, k, method, s, out):
+    """Step ``q0`` through the rows of ``omega``; ``k`` holds constants in the arrays' dtype.
+
+    ``k = (dt, dt/2, dt/6, 1/2, 2, 1, 1/48, 1/3840, small)``. Every step ends by dividing by
+    the norm.
+    """
+    dt, dt2, dt6, half, two, one = k[0], k[1], k[2], k[3], k[4], k[5]
+    c48, c3840, small = k[6], k[7], k[8]
+    w, x, y, z = q0[0], q0[1], q0[2], q0[3]
+    for i in range(omega.shape[0]):
+        a, b, c = omega[i, 0], omega[i, 1], omega[i, 2]
+        if method == 0:
+            # q ⊗ Exp(ω dt) (body) or Exp(ω dt) ⊗ q (world), Exp(v) = (cos θ/2, sin(θ/2) v/θ)
+            va, vb, vc = a * dt, b * dt, c * dt
+            th = math.sqrt(va * va + vb * vb + vc * vc)
+            if th < small:
+                t2 = th * th
+                f = half - t2 * c48 + t2 * t2 * c3840
+            else:
+                f = math.sin(half * th) / th
+            dw, dx, dy, dz = math.cos(half * th), f * va, f * vb, f * vc
+            if s == 1:
+                pw, px, py, pz = w, x, y, z
+                rw, rx, ry, rz = dw, dx, dy, dz
+            else:
+                pw, px, py, pz = dw, dx, dy, dz
+                rw, rx, ry, rz = w, x, y, z
+            nw = pw * rw - px * rx - py * ry - pz * rz
+            nx = pw * rx + px * rw + py * rz - pz * ry
+            ny = pw * ry - px * rz + py * rw + pz * rx
+            nz = pw * rz + px * ry - py * rx + pz * rw
+        elif method == 1:
+            k1w, k1x, k1y, k1z = _qdot(w, x, y, z, a, b, c, s, half)
+            nw, nx, ny, nz = w + dt * k1w, x + dt * k1x, y + dt * k1y, z + dt * k1z
+        elif method == 2:
+            k1w, k1x, k1y, k1z = _qdot(w, x, y, z, a, b, c, s, half)
+            k2w, k2x, k2y, k2z = _qdot(
+                w + dt2 * k1w, x + dt2 * k1x, y + dt2 * k1y, z + dt2 * k1z, a, b, c, s, half
+            )
+            nw, nx, ny, nz = w + dt * k2w, x + dt * k2x, y + dt * k2y, z + dt * k2z
+        else:
+            k1w, k1x, k1y, k1z = _qdot(w, x, y, z, a, b, c, s, half)
+            k2w, k2x, k2y, k2z = _qdot(
+                w + dt2 * k1w, x + dt2 * k1x, y + dt2 * k1y, z + dt2 * k1z, a, b, c, s, half
+            )
+            k3w, k3x, k3y, k3z = _qdot(
+                w + dt2 * k2w, x + dt2 * k2x, y + dt2 * k2y, z + dt2 * k2z, a, b, c, s, half
+            )
+            k4w, k4x, k4y, k4z = _qdot(
+                w + dt * k3w, x + dt * k3x, y + dt * k3y, z + dt * k3z, a, b, c, s, half
+            )
+            nw = w + dt6 * (k1w + two * (k2w + k3w) + k4w)
+            nx = x + dt6 * (k1x + two * (k2x + k3x) + k4x)
+            ny = y + dt6 * (k1y + two * (k2y + k3y) + k4y)
+            nz = z + dt6 * (k1z + two * (k2z + k3z) + k4z)
+        r = one / math.sqrt(nw * nw + nx * nx + ny * ny + nz * nz)
+        w, x, y, z = nw * r, nx * r, ny * r, nz * r
+        out[i, 0], out[i, 1], out[i, 2], out[i, 3] = w, x, y, z
+    return out
+
+
+def quaternion_constants(dt: float, dtype: type = np.float64) -> np.ndarray:
+    """The constants array ``k`` of the quaternion kernel, in ``dtype``."""
+    return np.array(
+        [dt, dt / 2, dt / 6, 0.5, 2.0, 1.0, 1.0 / 48.0, 1.0 / 3840.0, 1e-4], dtype=dtype
+    )
+
+
+def integrate_quaternion_kernel(
+    q0: np.ndarray, omega: np.ndarray, dt: float, method: int, sign: int
+) -> np.ndarray:
+    """Run the compiled kernel on validated arrays, in their dtype (float32 or float64)."""
+    dtype = omega.dtype.type
+    out = np.empty((omega.shape[0], 4), dtype=dtype)
+    q = np.ascontiguousarray(q0, dtype=dtype)
+    w = np.ascontiguousarray(omega)
+    return _integrate_quaternion(q, w, quaternion_constants(dt, dtype), method, sign, out)
+
+
+def integrate_angular_velocity(
+    q0: ArrayLike,
+    omega: ArrayLike,
+    dt: float,
+    frame: str = "body",
+    method: str = "exact",
+) -> F64:
+    """Integrate an angular velocity held constant over each time step, as a unit quaternion.
+
+    Convention: scalar-first Hamilton quaternions, radians, seconds. ``frame="body"``:
+    ``ω`` in the moving frame, ``q̇ = ½ q ⊗ (0, ω)``; ``frame="world"``: ``ω`` in the fixed
+    frame, ``q̇ = ½ (0, ω) ⊗ q``.
+
+    Parameters
+    ----------
+    q0 : array_like, shape (4,)
+        Initial attitude (non-zero; normalised).
+    omega : array_like, shape (n, 3)
+        Angular velocity in rad/s during each of the ``n`` steps, held constant over the step.
+    dt : float
+        Step length in seconds, positive.
+    frame : {"body", "world"}
+        Frame ``omega`` is expressed in.
+    method : {"exact", "euler", "midpoint", "rk4"}
+        ``"exact"``: the zeroth-order-hold update ``q ⊗ Exp(ω dt)`` (body) or
+        ``Exp(ω dt) ⊗ q`` (world), exact for piecewise-constant ``ω``; ``"euler"``: one forward
+        Euler step of ``q̇``; ``"midpoint"``: the explicit midpoint rule; ``"rk4"``: the classical
+        fourth-order Runge-Kutta scheme. Every method divides by the norm after every step.
+
+    Returns
+    -------
+    ndarray, shape (n, 4)
+        Attitude after each step (row ``i`` at time ``(i + 1) dt``), unit norm, signs continuous
+        along the trajectory (not canonicalised).
+
+    Raises
+    ------
+    ValueError
+        Unknown ``method`` or ``frame``, ``omega`` not of shape (n, 3) or not finite, ``dt`` not
+        a positive finite number, ``q0`` not a non-zero finite 4-vector.
+    """
+    code = check_method(method)
+    sign = check_frame(frame)
+    w, h = check_steps(omega, dt)
+    q = as_float_array(q0, "q0", (4,), "quaternion")
+    if q.shape != (4,):
+        raise ValueError(f"q0: expected one quaternion of shape (4,), got shape {q.shape}")
+    q = quaternion_normalize(q)
+    return integrate_quaternion_kernel(q, w, h, code, sign)
+
+
+# ---- rates -----------------------------------------------------------------------------------
+
+
+def _pure_product(q: F64, v: F64, s: float) -> F64:
+    """``q ⊗ (0, v)`` (s = 1) or ``(0, v) ⊗ q`` (s = -1), vectorised."""
+    w, u = q[..., :1], q[..., 1:]
+    scalar = -np.einsum("...i,...i->...", u, v)[..., None]
+    vector = w * v + s * np.cross(u, v)
+    return np.concatenate([scalar, vector], axis=-1)
+
+
+def quaternion_rate_from_angular_velocity(
+    q: ArrayLike, omega: ArrayLike, frame: str = "body"
+) -> F64:
+    """``q̇`` of a unit quaternion turning at angular velocity ``ω``.
+
+    Convention: scalar-first Hamilton quaternions; ``q̇ = ½ q ⊗ (0, ω)`` for a body rate,
+    ``½ (0, ω) ⊗ q`` for a world rate.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Unit quaternions (used as given, not normalised).
+    omega : array_like, shape (..., 3)
+        Angular velocities (rad/s); leading axes broadcast with those of ``q``.
+    frame : {"body", "world"}
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+    """
+    s = check_frame(frame)
+    qa = as_float_array(q, "q", (4,), "quaternion")
+    w = as_float_array(omega, "omega", (3,), "angular velocity")
+    return 0.5 * _pure_product(qa, w, s)
+
+
+def angular_velocity_from_quaternion_rate(
+    q: ArrayLike, qdot: ArrayLike, frame: str = "body"
+) -> F64:
+    """Angular velocity of a unit quaternion moving at ``q̇``: ``2 q* ⊗ q̇`` or ``2 q̇ ⊗ q*``.
+
+    Convention: scalar-first Hamilton quaternions; the body rate is the vector part of
+    ``2 q* ⊗ q̇``, the world rate that of ``2 q̇ ⊗ q*`` (their scalar part, ``2 q·q̇``,
+    vanishes for a unit ``q``).
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Unit quaternions.
+    qdot : array_like, shape (..., 4)
+        Their time derivatives; leading axes broadcast.
+    frame : {"body", "world"}
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+    """
+    s = check_frame(frame)
+    qa = as_float_array(q, "q", (4,), "quaternion")
+    d = as_float_array(qdot, "qdot", (4,), "quaternion rate")
+    w, u = qa[..., :1], qa[..., 1:]
+    dw, du = d[..., :1], d[..., 1:]
+    # q* ⊗ d = (w dw + u·du, w du - dw u - u × du); d ⊗ q* = (.., w du - dw u + u × du)
+    return 2.0 * (w * du - dw * u - s * np.cross(u, du))
+
+
+def _elementary(axis: int, angle: F64) -> F64:
+    c, s = np.cos(angle), np.sin(angle)
+    out = np.zeros((*angle.shape, 3, 3))
+    i, j = (axis + 1) % 3, (axis + 2) % 3
+    out[..., axis, axis] = 1.0
+    out[..., i, i], out[..., j, j] = c, c
+    out[..., i, j], out[..., j, i] = -s, s
+    return out
+
+
+def angular_velocity_from_euler_rates(
+    angles: ArrayLike, rates: ArrayLike, seq: str = "ZYX", frame: str = "body"
+) -> F64:
+    """Angular velocity ``ω = E(angles) · rates`` of Euler angles changing at ``rates``.
+
+    Convention: Euler sequences as in scipy (uppercase intrinsic, lowercase extrinsic, angles
+    ordered as the letters); intrinsic ``"ZYX"`` is ``Rz(a) Ry(b) Rx(c)``. Built from the
+    elementary rotations: for intrinsic ``"ABC"`` the body rate is
+    ``R_C(c)ᵀ R_B(b)ᵀ e_A ȧ + R_C(c)ᵀ e_B ḃ + e_C ċ``; the world rate is ``R`` times it.
+
+    Parameters
+    ----------
+    angles : array_like, shape (..., 3)
+        Euler angles (radians).
+    rates : array_like, shape (..., 3)
+        Their time derivatives (rad/s); leading axes broadcast.
+    seq : str
+        Euler sequence.
+    frame : {"body", "world"}
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+    """
+    s = check_frame(frame)
+    axes, intrinsic = parse_seq(seq)
+    a = as_float_array(angles, "angles", (3,), "Euler angles")
+    r = as_float_array(rates, "rates", (3,), "Euler angle rates")
+    a, r = np.broadcast_arrays(a, r)
+    if not intrinsic:  # extrinsic "abc" = intrinsic "CBA" with the angles reversed
+        axes, a, r = axes[::-1], a[..., ::-1], r[..., ::-1]
+    Ms = [_elementary(ax, a[..., n]) for n, ax in enumerate(axes)]
+    e = np.eye(3)
+
+    def tmul(M: F64, v: F64) -> F64:  # Mᵀ v, stacked
+        return np.einsum("...ji,...j->...i", M, v)
+
+    e = np.eye(3)
+    body = (
+        tmul(Ms[2], tmul(Ms[1], np.broadcast_to(e[axes[0]], r.shape))) * r[..., 0:1]
+        + tmul(Ms[2], np.broadcast_to(e[axes[1]], r.shape)) * r[..., 1:2]
+        + e[axes[2]] * r[..., 2:3]
+    )
+    if s == 1:
+        return body
+    R = Ms[0] @ Ms[1] @ Ms[2]
+    return np.einsum("...ij,...j->...i", R, body)

@@ -1,0 +1,604 @@
+"""Integrating angular velocity as quaternions and as matrices: accuracy, order, cost and drift.
+
+The matrix schemes here mirror :func:`rotations.integrate_angular_velocity` step for step, with
+the same care: one compiled kernel (:func:`rotations._jit.kernel`) per representation, the same
+constants in the arrays' own dtype, the same four schemes on ``Ṙ = R [ω]x`` (body) or
+``Ṙ = [ω]x R`` (world), and a re-projection after every step (Gram-Schmidt on the columns for a
+matrix, division by the norm for a quaternion).
+
+The test motion is *coning* (Bortz 1971; Savage 1998): ``R(t) = Rz(Ωt) Rx(β) Rz(-Ωt)``, whose
+body axis sweeps a cone of half-angle ``β`` about the world z axis at the rate ``Ω``. Its body
+angular velocity ``Ω (-sin β sin Ωt, sin β cos Ωt, cos β - 1)`` has a constant size and a turning
+direction, so successive rotations do not commute and any scheme that holds ``ω`` constant over a
+step makes an error; the attitude is known in closed form, so that error can be measured.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from .._jit import kernel
+from .._kinematics import (
+    check_frame,
+    check_method,
+    check_steps,
+    integrate_quaternion_kernel,
+)
+from .._matrix import matrix_from_quaternion, quaternion_from_matrix
+from .._quaternion import quaternion_angle_distance, quaternion_from_axis_angle, quaternion_multiply
+from .._validation import as_float_array
+from .timing import single_threaded_blas, time_side_by_side
+
+F64 = NDArray[np.float64]
+
+__all__ = [
+    "ConingMotion",
+    "ConvergenceResult",
+    "convergence_study",
+    "cost_accuracy",
+    "fit_order",
+    "gyro_drift",
+    "integrate_angular_velocity_matrix",
+    "matrix_angle_error",
+    "verdict_measurements",
+]
+
+
+# ---- the matrix kernel -----------------------------------------------------------------------
+
+
+@kernel
+def _mdot(R, a, b, c, s, out):
+    """``out = R [ω]x`` (s = 1: every row r becomes r x ω) or ``[ω]x R`` (s = -1: every column
+    c becomes ω x c)."""
+    if s == 1:
+        for i in range(3):
+            r0, r1, r2 = R[i, 0], R[i, 1], R[i, 2]
+            out[i, 0] = r1 * c - r2 * b
+            out[i, 1] = r2 * a - r0 * c
+            out[i, 2] = r0 * b - r1 * a
+    else:
+        for j in range(3):
+            c0, c1, c2 = R[0, j], R[1, j], R[2, j]
+            out[0, j] = b * c2 - c * c1
+            out[1, j] = c * c0 - a * c2
+            out[2, j] = a * c1 - b * c0
+
+
+@kernel
+def _gram_schmidt(R, one):
+    """Re-orthonormalise ``R`` in place: e1 = c0/|c0|, e2 = the unit rest of c1, e3 = e1 x e2."""
+    x0, y0, z0 = R[0, 0], R[1, 0], R[2, 0]
+    r = one / math.sqrt(x0 * x0 + y0 * y0 + z0 * z0)
+    x0, y0, z0 = x0 * r, y0 * r, z0 * r
+    x1, y1, z1 = R[0, 1], R[1, 1], R[2, 1]
+    d = x0 * x1 + y0 * y1 + z0 * z1
+    x1, y1, z1 = x1 - d * x0, y1 - d * y0, z1 - d * z0
+    r = one / math.sqrt(x1 * x1 + y1 * y1 + z1 * z1)
+    x1, y1, z1 = x1 * r, y1 * r, z1 * r
+    R[0, 0], R[1, 0], R[2, 0] = x0, y0, z0
+    R[0, 1], R[1, 1], R[2, 1] = x1, y1, z1
+    R[0, 2] = y0 * z1 - z0 * y1
+    R[1, 2] = z0 * x1 - x0 * z1
+    R[2, 2] = x0 * y1 - y0 * x1
+
+
+@kernel
+def _integrate_matrix(R0, omega, k, method, s, out):
+    """Step ``R0`` through the rows of ``omega``; ``k`` as in the quaternion kernel.
+
+    ``k = (dt, dt/2, dt/6, 1/2, 2, 1, 1/6, 1/24, small)``.
+    """
+    dt, dt2, dt6, half, two, one = k[0], k[1], k[2], k[3], k[4], k[5]
+    c6, c24, small = k[6], k[7], k[8]
+    R = R0.copy()
+    k1 = np.empty_like(R)
+    k2 = np.empty_like(R)
+    k3 = np.empty_like(R)
+    k4 = np.empty_like(R)
+    T = np.empty_like(R)
+    D = np.empty_like(R)
+    for n in range(omega.shape[0]):
+        a, b, c = omega[n, 0], omega[n, 1], omega[n, 2]
+        if method == 0:
+            # Rodrigues: D = I + (sin θ/θ) K + ((1 - cos θ)/θ²) K², K = [ω dt]x
+            va, vb, vc = a * dt, b * dt, c * dt
+            t2 = va * va + vb * vb + vc * vc
+            th = math.sqrt(t2)
+            if th < small:
+                f1 = one - t2 * c6
+                f2 = half - t2 * c24
+            else:
+                f1 = math.sin(th) / th
+                sh = math.sin(half * th)
+                f2 = two * sh * sh / t2
+            D[0, 0] = one - f2 * (vb * vb + vc * vc)
+            D[1, 1] = one - f2 * (va * va + vc * vc)
+            D[2, 2] = one - f2 * (va * va + vb * vb)
+            D[0, 1] = f2 * va * vb - f1 * vc
+            D[1, 0] = f2 * va * vb + f1 * vc
+            D[0, 2] = f2 * va * vc + f1 * vb
+            D[2, 0] = f2 * va * vc - f1 * vb
+            D[1, 2] = f2 * vb * vc - f1 * va
+            D[2, 1] = f2 * vb * vc + f1 * va
+            for i in range(3):
+                for j in range(3):
+                    if s == 1:
+                        T[i, j] = R[i, 0] * D[0, j] + R[i, 1] * D[1, j] + R[i, 2] * D[2, j]
+                    else:
+                        T[i, j] = D[i, 0] * R[0, j] + D[i, 1] * R[1, j] + D[i, 2] * R[2, j]
+            for i in range(3):
+                for j in range(3):
+                    R[i, j] = T[i, j]
+        elif method == 1:
+            _mdot(R, a, b, c, s, k1)
+            for i in range(3):
+                for j in range(3):
+                    R[i, j] = R[i, j] + dt * k1[i, j]
+        elif method == 2:
+            _mdot(R, a, b, c, s, k1)
+            for i in range(3):
+                for j in range(3):
+                    T[i, j] = R[i, j] + dt2 * k1[i, j]
+            _mdot(T, a, b, c, s, k2)
+            for i in range(3):
+                for j in range(3):
+                    R[i, j] = R[i, j] + dt * k2[i, j]
+        else:
+            _mdot(R, a, b, c, s, k1)
+            for i in range(3):
+                for j in range(3):
+                    T[i, j] = R[i, j] + dt2 * k1[i, j]
+            _mdot(T, a, b, c, s, k2)
+            for i in range(3):
+                for j in range(3):
+                    T[i, j] = R[i, j] + dt2 * k2[i, j]
+            _mdot(T, a, b, c, s, k3)
+            for i in range(3):
+                for j in range(3):
+                    T[i, j] = R[i, j] + dt * k3[i, j]
+            _mdot(T, a, b, c, s, k4)
+            for i in range(3):
+                for j in range(3):
+                    R[i, j] = R[i, j] + dt6 * (k1[i, j] + two * (k2[i, j] + k3[i, j]) + k4[i, j])
+        _gram_schmidt(R, one)
+        for i in range(3):
+            for j in range(3):
+                out[n, i, j] = R[i, j]
+    return out
+
+
+def matrix_constants(dt: float, dtype: type = np.float64) -> np.ndarray:
+    """The constants array ``k`` of the matrix kernel, in ``dtype``."""
+    return np.array([dt, dt / 2, dt / 6, 0.5, 2.0, 1.0, 1.0 / 6.0, 1.0 / 24.0, 1e-4], dtype=dtype)
+
+
+def integrate_matrix_kernel(
+    R0: np.ndarray, omega: np.ndarray, dt: float, method: int, sign: int
+) -> np.ndarray:
+    """Run the compiled matrix kernel on validated arrays, in their dtype."""
+    dtype = omega.dtype.type
+    out = np.empty((omega.shape[0], 3, 3), dtype=dtype)
+    R = np.ascontiguousarray(R0, dtype=dtype)
+    return _integrate_matrix(R, np.ascontiguousarray(omega), matrix_constants(dt, dtype), method,
+                             sign, out)  # fmt: skip
+
+
+def integrate_angular_velocity_matrix(
+    R0: ArrayLike,
+    omega: ArrayLike,
+    dt: float,
+    frame: str = "body",
+    method: str = "exact",
+) -> F64:
+    """The schemes of :func:`rotations.integrate_angular_velocity`, on rotation matrices.
+
+    Convention: active rotations of column vectors, radians, seconds; ``frame="body"``:
+    ``Ṙ = R [ω]x``, ``frame="world"``: ``Ṙ = [ω]x R``.
+
+    Parameters
+    ----------
+    R0 : array_like, shape (3, 3)
+        Initial attitude (a rotation matrix; re-orthonormalised by Gram-Schmidt first).
+    omega : array_like, shape (n, 3)
+        Angular velocity (rad/s) during each step, held constant over the step.
+    dt : float
+        Step length (s), positive.
+    frame : {"body", "world"}
+    method : {"exact", "euler", "midpoint", "rk4"}
+        ``"exact"`` multiplies by Rodrigues' ``Exp(ω dt)``; the others are the Runge-Kutta
+        schemes on ``Ṙ``. Every step ends with Gram-Schmidt on the columns.
+
+    Returns
+    -------
+    ndarray, shape (n, 3, 3)
+        Attitude after each step.
+
+    Raises
+    ------
+    ValueError
+        As :func:`rotations.integrate_angular_velocity`, and ``R0`` not of shape (3, 3).
+    """
+    code = check_method(method)
+    sign = check_frame(frame)
+    w, h = check_steps(omega, dt)
+    R = as_float_array(R0, "R0", (3, 3), "rotation matrix")
+    if R.shape != (3, 3):
+        raise ValueError(f"R0: expected one matrix of shape (3, 3), got shape {R.shape}")
+    R = R.copy()
+    _gram_schmidt(R, 1.0)
+    return integrate_matrix_kernel(R, w, h, code, sign)
+
+
+def matrix_angle_error(R: ArrayLike, q: ArrayLike) -> F64:
+    """Angle (rad) between rotation matrices ``R`` and quaternions ``q`` (via Shepperd)."""
+    Ra = np.asarray(R, dtype=np.float64)
+    return quaternion_angle_distance(quaternion_from_matrix(Ra, validate=False), q)
+
+
+# ---- coning motion ---------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class ConingMotion:
+    """``R(t) = Rz(Ωt) Rx(β) Rz(-Ωt)``: the body z axis sweeps a cone of half-angle β.
+
+    Attributes
+    ----------
+    beta : float
+        Cone half-angle (rad).
+    rate : float
+        Coning rate Ω (rad/s).
+    """
+
+    beta: float = 0.3
+    rate: float = 2 * np.pi
+
+    def attitude(self, t: ArrayLike) -> F64:
+        """Closed-form attitude quaternions at times ``t`` (shape (..., 4))."""
+        t = np.asarray(t, dtype=np.float64)
+        z = np.array([0.0, 0.0, 1.0])
+        a = quaternion_from_axis_angle(z, self.rate * t)
+        b = quaternion_from_axis_angle(np.array([1.0, 0.0, 0.0]), self.beta)
+        return quaternion_multiply(
+            quaternion_multiply(a, b), quaternion_from_axis_angle(z, -self.rate * t)
+        )
+
+    def angular_velocity(self, t: ArrayLike, frame: str = "body") -> F64:
+        """Instantaneous ``ω(t)`` (rad/s, shape (..., 3)) in the body or world frame."""
+        check_frame(frame)
+        t = np.asarray(t, dtype=np.float64)
+        sb, cb, W = math.sin(self.beta), math.cos(self.beta), self.rate
+        z = (cb - 1.0) if frame == "body" else (1.0 - cb)
+        return W * np.stack([-sb * np.sin(W * t), sb * np.cos(W * t), np.full_like(t, z)], axis=-1)
+
+    def mean_rates(self, dt: float, n: int, frame: str = "body", t0: float = 0.0) -> F64:
+        """Average of ``ω`` over each of ``n`` steps of length ``dt`` from ``t0``: ``Δθ / dt``.
+
+        This is what an ideal rate-integrating gyroscope reports, the increment of the
+        integrated rate over each sample period (closed form: the integral of sines).
+        """
+        check_frame(frame)
+        t = t0 + dt * np.arange(n + 1)
+        sb, cb, W = math.sin(self.beta), math.cos(self.beta), self.rate
+        ct, st = np.cos(W * t), np.sin(W * t)
+        z = (cb - 1.0) if frame == "body" else (1.0 - cb)
+        return np.stack([sb * np.diff(ct) / dt, sb * np.diff(st) / dt, np.full(n, W * z)], axis=-1)
+
+
+def fit_order(steps: ArrayLike, errors: ArrayLike, floor: float = 1e-11) -> float:
+    """Slope of ``log(error)`` against ``log(step)``, fitted where the error is above ``floor``.
+
+    Parameters
+    ----------
+    steps, errors : array_like, shape (m,)
+    floor : float
+        Errors at or below this are taken to be rounding, not truncation, and left out.
+
+    Returns
+    -------
+    float
+        The fitted order (nan if fewer than 3 points are above the floor).
+    """
+    h = np.asarray(steps, dtype=float)
+    e = np.asarray(errors, dtype=float)
+    keep = e > floor
+    if keep.sum() < 3:
+        return float("nan")
+    return float(np.polyfit(np.log(h[keep]), np.log(e[keep]), 1)[0])
+
+
+@dataclass(frozen=True)
+class ConvergenceResult:
+    """Errors at the final time of each scheme, for each step size.
+
+    Attributes
+    ----------
+    steps : ndarray, shape (m,)
+        Step sizes (s).
+    duration : float
+        Simulated time (s).
+    truth : dict
+        ``(representation, method)`` to the angle error (rad) against the closed-form coning
+        attitude, shape (m,).
+    held : dict
+        Same keys: error against the exact solution of the *held* (piecewise-constant) rates,
+        i.e. the quaternion ``"exact"`` scheme on the same input; the scheme's own truncation.
+    orders_truth, orders_held : dict
+        Fitted orders (:func:`fit_order`) of each.
+    """
+
+    steps: F64
+    duration: float
+    truth: dict
+    held: dict
+    orders_truth: dict
+    orders_held: dict
+
+
+def convergence_study(
+    motion: ConingMotion | None = None,
+    duration: float = 1.3,
+    counts: ArrayLike | None = None,
+    frame: str = "body",
+) -> ConvergenceResult:
+    """Every scheme, on both representations, on coning motion, at a range of step sizes.
+
+    The input is :meth:`ConingMotion.mean_rates` (the gyroscope's increments), held constant
+    over each step. The start attitude is the closed form at ``t = 0``.
+
+    Parameters
+    ----------
+    motion : ConingMotion, optional
+    duration : float
+        Simulated time (s).
+    counts : array_like of int, optional
+        Numbers of steps; default 12 values from 8 to 16384, spaced by factors of two.
+    frame : {"body", "world"}
+
+    Returns
+    -------
+    ConvergenceResult
+    """
+    motion = motion or ConingMotion()
+    counts = np.asarray(counts if counts is not None else 2 ** np.arange(3, 15), dtype=int)
+    sign = check_frame(frame)
+    q0 = motion.attitude(0.0)
+    R0 = matrix_from_quaternion(q0)
+    q_true = motion.attitude(duration)
+    truth: dict = {}
+    held: dict = {}
+    for n in counts:
+        h = duration / n
+        w = motion.mean_rates(h, int(n), frame)
+        q_held = integrate_quaternion_kernel(q0, w, h, 0, sign)[-1]
+        for method, code in (("exact", 0), ("euler", 1), ("midpoint", 2), ("rk4", 3)):
+            q = integrate_quaternion_kernel(q0, w, h, code, sign)[-1]
+            R = integrate_matrix_kernel(R0, w, h, code, sign)[-1]
+            dq = quaternion_angle_distance
+            for rep, et, eh in (
+                ("quaternion", dq(q, q_true), dq(q, q_held)),
+                ("matrix", matrix_angle_error(R, q_true), matrix_angle_error(R, q_held)),
+            ):
+                truth.setdefault((rep, method), []).append(float(et))
+                held.setdefault((rep, method), []).append(float(eh))
+    steps = duration / counts
+    truth = {k: np.asarray(v) for k, v in truth.items()}
+    held = {k: np.asarray(v) for k, v in held.items()}
+    return ConvergenceResult(
+        steps=steps,
+        duration=duration,
+        truth=truth,
+        held=held,
+        orders_truth={k: fit_order(steps, v) for k, v in truth.items()},
+        orders_held={k: fit_order(steps, v) for k, v in held.items() if k[1] != "exact"},
+    )
+
+
+# ---- cost against accuracy -------------------------------------------------------------------
+
+
+def cost_accuracy(
+    n_steps: int = 20_000,
+    dt: float = 1e-3,
+    repeats: int = 9,
+    motion: ConingMotion | None = None,
+    min_time: float = 5e-3,
+) -> dict:
+    """Time every scheme on both representations side by side, and measure its accuracy.
+
+    All eight kernels integrate the same ``n_steps`` coning rates (body frame) at step ``dt``;
+    :func:`~rotations.comparison.timing.time_side_by_side` interleaves their repeats. What is
+    timed is the compiled loop alone (inputs prepared beforehand, validation excluded), i.e. the
+    arithmetic and memory traffic of each representation's scheme, re-projection included.
+
+    Parameters
+    ----------
+    n_steps : int
+        Steps per call.
+    dt : float
+        Step (s).
+    repeats : int
+        Interleaved samples per kernel.
+    motion : ConingMotion, optional
+    min_time : float
+        Target seconds per sample.
+
+    Returns
+    -------
+    dict
+        ``"ns_per_step"``: ``(rep, method)`` to the median ns per step; ``"ratio"``: method to
+        the median over repeats of (matrix time / quaternion time) measured in the same repeat;
+        ``"ratio_interval"``: method to the (min, max) of those per-repeat ratios;
+        ``"error"``: ``(rep, method)`` to the angle error (rad) against the closed form after
+        ``n_steps``; ``"n_steps"``, ``"dt"``, ``"repeats"``.
+    """
+    motion = motion or ConingMotion()
+    w = motion.mean_rates(dt, n_steps)
+    q0 = motion.attitude(0.0)
+    R0 = matrix_from_quaternion(q0)
+    q_true = motion.attitude(dt * n_steps)
+    methods = ("exact", "euler", "midpoint", "rk4")
+    thunks = {}
+    error = {}
+    for method in methods:
+        code = check_method(method)
+        kq, km = (
+            _thunk(integrate_quaternion_kernel, q0, w, dt, code),
+            _thunk(integrate_matrix_kernel, R0, w, dt, code),
+        )
+        thunks[("quaternion", method)] = kq
+        thunks[("matrix", method)] = km
+        error[("quaternion", method)] = float(quaternion_angle_distance(kq()[-1], q_true))
+        error[("matrix", method)] = float(matrix_angle_error(km()[-1], q_true))
+    names = {f"{r}|{m}": f for (r, m), f in thunks.items()}
+    with single_threaded_blas():
+        res = time_side_by_side(names, n=n_steps, repeats=repeats, min_time=min_time)
+    ns = {k: res.ns_per_element(f"{k[0]}|{k[1]}") for k in thunks}
+    ratio, interval = {}, {}
+    for method in methods:
+        per = np.asarray(res.samples[f"matrix|{method}"]) / np.asarray(
+            res.samples[f"quaternion|{method}"]
+        )
+        ratio[method] = float(np.median(per))
+        interval[method] = (float(per.min()), float(per.max()))
+    return {
+        "ns_per_step": ns,
+        "ratio": ratio,
+        "ratio_interval": interval,
+        "error": error,
+        "n_steps": n_steps,
+        "dt": dt,
+        "repeats": repeats,
+    }
+
+
+def _thunk(fn, start, w, dt, code):
+    def run():
+        return fn(start, w, dt, code, 1)
+
+    return run
+
+
+# ---- a simulated gyroscope -------------------------------------------------------------------
+
+
+def gyro_drift(
+    duration: float = 600.0,
+    rate_hz: float = 1000.0,
+    noise: float = 1e-3,
+    bias: float = 2e-4,
+    seed: int = 14,
+    motion: ConingMotion | None = None,
+    checkpoints: int = 60,
+) -> dict:
+    """Integrate a simulated gyroscope trace as quaternion and matrix, in float32 and float64.
+
+    The gyroscope reports, every ``1/rate_hz`` seconds, the mean body rate of the coning motion
+    over the sample period, plus a constant bias (a random direction, size ``bias`` rad/s) and
+    white noise (``noise`` rad/s per axis per sample). Each trace is integrated by the exact
+    (zeroth-order-hold) scheme of each representation and dtype.
+
+    Parameters
+    ----------
+    duration : float
+        Simulated seconds.
+    rate_hz : float
+        Sample rate.
+    noise, bias : float
+        Sensor noise (standard deviation per axis per sample) and bias size, rad/s.
+    seed : int
+        Seed of the noise and the bias direction.
+    motion : ConingMotion, optional
+        Default: half-angle 0.2 rad at 0.5 Hz.
+    checkpoints : int
+        Times at which the errors are recorded (evenly spaced, the last at ``duration``).
+
+    Returns
+    -------
+    dict
+        ``"t"``: checkpoint times; ``"truth_error"``: ``(rep, dtype)`` to the angle (rad) from
+        the true attitude at each checkpoint; ``"arithmetic_error"``: the angle from the float64
+        quaternion integration of the same trace (what the representation and dtype add);
+        ``"clean_error"``: float64 quaternion integration of the noise- and bias-free trace
+        against the truth (the zeroth-order hold's own coning error); ``"n_steps"``, ``"dt"``.
+    """
+    motion = motion or ConingMotion(beta=0.2, rate=np.pi)
+    dt = 1.0 / rate_hz
+    n = round(duration * rate_hz)
+    rng = np.random.default_rng(seed)
+    b = rng.normal(size=3)
+    b *= bias / np.linalg.norm(b)
+    clean = motion.mean_rates(dt, n)
+    measured = clean + b + noise * rng.normal(size=(n, 3))
+    idx = np.linspace(0, n, checkpoints + 1).astype(int)[1:] - 1
+    t = (idx + 1) * dt
+    q_true = motion.attitude(t)
+    q0 = motion.attitude(0.0)
+    R0 = matrix_from_quaternion(q0)
+    ref = integrate_quaternion_kernel(q0, measured, dt, 0, 1)[idx]
+    clean_q = integrate_quaternion_kernel(q0, clean, dt, 0, 1)[idx]
+    truth_error, arithmetic_error = {}, {}
+    for dname, dtype in (("float32", np.float32), ("float64", np.float64)):
+        w = measured.astype(dtype)
+        q = integrate_quaternion_kernel(q0.astype(dtype), w, dt, 0, 1)[idx].astype(np.float64)
+        R = integrate_matrix_kernel(R0.astype(dtype), w, dt, 0, 1)[idx].astype(np.float64)
+        truth_error[("quaternion", dname)] = quaternion_angle_distance(q, q_true)
+        truth_error[("matrix", dname)] = matrix_angle_error(R, q_true)
+        arithmetic_error[("quaternion", dname)] = quaternion_angle_distance(q, ref)
+        arithmetic_error[("matrix", dname)] = matrix_angle_error(R, ref)
+    return {
+        "t": t,
+        "truth_error": truth_error,
+        "arithmetic_error": arithmetic_error,
+        "clean_error": quaternion_angle_distance(clean_q, q_true),
+        "n_steps": n,
+        "dt": dt,
+        "bias": bias,
+        "noise": noise,
+    }
+
+
+# ---- the verdict's row -----------------------------------------------------------------------
+
+
+def verdict_measurements(
+    n_steps: int = 20_000, dt: float = 1e-3, repeats: int = 9, gyro_seconds: float = 600.0
+) -> dict:
+    """Measurements for the verdict's "integrate angular velocity" row, as a plain dict.
+
+    The exact (zeroth-order-hold) scheme of each representation, compiled with the same care,
+    timed side by side (:func:`cost_accuracy`), its error on coning motion, and the arithmetic
+    drift of a long float32 gyroscope run (:func:`gyro_drift`).
+
+    Returns
+    -------
+    dict
+        ``"integration_ns"``: ``{"quaternion": ns, "matrix": ns}`` per step (median);
+        ``"integration_ratio"``: matrix time over quaternion time (median of per-repeat ratios);
+        ``"integration_ratio_interval"``: ``(min, max)`` of the per-repeat ratios;
+        ``"integration_angle_error"``: ``{"quaternion": rad, "matrix": rad}``, the angle from
+        the closed-form coning attitude after ``n_steps`` noise-free float64 steps of ``dt``;
+        ``"integration_drift_float32"``: ``{"quaternion": rad, "matrix": rad}``, the angle
+        between the float32 and the float64 integration of the same ``gyro_seconds`` gyroscope
+        trace at 1 kHz (the arithmetic drift of each representation in single precision);
+        ``"integration_steps"``, ``"integration_gyro_steps"``, ``"integration_repeats"``.
+    """
+    ca = cost_accuracy(n_steps=n_steps, dt=dt, repeats=repeats)
+    g = gyro_drift(duration=gyro_seconds)
+    return {
+        "integration_ns": {r: ca["ns_per_step"][(r, "exact")] for r in ("quaternion", "matrix")},
+        "integration_ratio": ca["ratio"]["exact"],
+        "integration_ratio_interval": ca["ratio_interval"]["exact"],
+        "integration_angle_error": {r: ca["error"][(r, "exact")] for r in ("quaternion", "matrix")},
+        "integration_drift_float32": {
+            r: float(g["arithmetic_error"][(r, "float32")][-1]) for r in ("quaternion", "matrix")
+        },
+        "integration_steps": n_steps,
+        "integration_gyro_steps": g["n_steps"],
+        "integration_repeats": repeats,
+    }
