@@ -18,8 +18,8 @@ import math
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from . import _kernels as K
 from ._jit import kernel
-from ._quaternion import quaternion_normalize
 from ._validation import as_float_array, parse_seq
 
 F64 = NDArray[np.float64]
@@ -214,7 +214,7 @@ def integrate_angular_velocity(
     q = as_float_array(q0, "q0", (4,), "quaternion")
     if q.shape != (4,):
         raise ValueError(f"q0: expected one quaternion of shape (4,), got shape {q.shape}")
-    q = quaternion_normalize(q)
+    q = K.normalize(q.reshape(1, 4), "q0")[0]
     return integrate_quaternion_kernel(q, w, h, code, sign)
 
 

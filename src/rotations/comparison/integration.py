@@ -23,6 +23,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from .._jit import kernel
 from .._kinematics import (
+    _qdot,
     check_frame,
     check_method,
     check_steps,
@@ -44,6 +45,7 @@ __all__ = [
     "gyro_drift",
     "integrate_angular_velocity_matrix",
     "matrix_angle_error",
+    "sampled_rk4_study",
     "verdict_measurements",
 ]
 
@@ -397,6 +399,69 @@ def convergence_study(
         orders_truth={k: fit_order(steps, v) for k, v in truth.items()},
         orders_held={k: fit_order(steps, v) for k, v in held.items() if k[1] != "exact"},
     )
+
+
+@kernel
+def _rk4_sampled(q0, omega, k, s, out):
+    """RK4 on ``q̇`` with the rate sampled at each step's start, middle and end.
+
+    ``omega`` has ``2n + 1`` rows: the rate at ``t_0, t_0 + h/2, t_1, t_1 + h/2, ..., t_n``.
+    """
+    dt, dt2, dt6, half, two, one = k[0], k[1], k[2], k[3], k[4], k[5]
+    w, x, y, z = q0[0], q0[1], q0[2], q0[3]
+    for i in range(out.shape[0]):
+        a0, b0, c0 = omega[2 * i, 0], omega[2 * i, 1], omega[2 * i, 2]
+        am, bm, cm = omega[2 * i + 1, 0], omega[2 * i + 1, 1], omega[2 * i + 1, 2]
+        a1, b1, c1 = omega[2 * i + 2, 0], omega[2 * i + 2, 1], omega[2 * i + 2, 2]
+        k1w, k1x, k1y, k1z = _qdot(w, x, y, z, a0, b0, c0, s, half)
+        k2w, k2x, k2y, k2z = _qdot(
+            w + dt2 * k1w, x + dt2 * k1x, y + dt2 * k1y, z + dt2 * k1z, am, bm, cm, s, half
+        )
+        k3w, k3x, k3y, k3z = _qdot(
+            w + dt2 * k2w, x + dt2 * k2x, y + dt2 * k2y, z + dt2 * k2z, am, bm, cm, s, half
+        )
+        k4w, k4x, k4y, k4z = _qdot(
+            w + dt * k3w, x + dt * k3x, y + dt * k3y, z + dt * k3z, a1, b1, c1, s, half
+        )
+        nw = w + dt6 * (k1w + two * (k2w + k3w) + k4w)
+        nx = x + dt6 * (k1x + two * (k2x + k3x) + k4x)
+        ny = y + dt6 * (k1y + two * (k2y + k3y) + k4y)
+        nz = z + dt6 * (k1z + two * (k2z + k3z) + k4z)
+        r = one / math.sqrt(nw * nw + nx * nx + ny * ny + nz * nz)
+        w, x, y, z = nw * r, nx * r, ny * r, nz * r
+        out[i, 0], out[i, 1], out[i, 2], out[i, 3] = w, x, y, z
+    return out
+
+
+def sampled_rk4_study(
+    motion: ConingMotion | None = None, duration: float = 1.3, counts: ArrayLike | None = None
+) -> dict:
+    """RK4 on the quaternion, fed the *instantaneous* coning rate at its stage times.
+
+    Unlike the schemes of :func:`integrate_angular_velocity`, which hold one rate per step,
+    this one sees how the rate changes inside the step, so its error against the closed form
+    can fall as ``h⁴``.
+
+    Returns
+    -------
+    dict
+        ``"steps"`` (s), ``"errors"`` (rad, against the closed form at ``duration``), ``"order"``.
+    """
+    from .._kinematics import quaternion_constants
+
+    motion = motion or ConingMotion()
+    counts = np.asarray(counts if counts is not None else 2 ** np.arange(3, 15), dtype=int)
+    q0 = motion.attitude(0.0)
+    q_true = motion.attitude(duration)
+    errors = []
+    for n in counts:
+        h = duration / n
+        w = motion.angular_velocity(0.5 * h * np.arange(2 * n + 1))
+        out = np.empty((int(n), 4))
+        q = _rk4_sampled(q0, w, quaternion_constants(h), 1, out)[-1]
+        errors.append(float(quaternion_angle_distance(q, q_true)))
+    steps = duration / counts
+    return {"steps": steps, "errors": np.asarray(errors), "order": fit_order(steps, errors)}
 
 
 # ---- cost against accuracy -------------------------------------------------------------------
