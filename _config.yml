@@ -42,6 +42,7 @@ bibtex_bibfiles:
   - book/bib/comparison.bib
   - book/bib/euler-gimbal.bib
   - book/bib/interpolation.bib
+  - book/bib/kinematics.bib
   - book/bib/objects-transforms.bib
   - book/bib/rotating-conventions.bib
 

@@ -25,6 +25,10 @@ parts:
       - file: notebooks/09_rotating_with_quaternions
       - file: notebooks/10_slerp
       - file: notebooks/11_conventions
+  - caption: Rotations at work
+    numbered: true
+    chapters:
+      - file: notebooks/14_kinematics
   - caption: The verdict
     numbered: true
     chapters:

@@ -468,11 +468,12 @@ def sampled_rk4_study(
 
 
 def cost_accuracy(
-    n_steps: int = 20_000,
+    n_steps: int = 2_000,
     dt: float = 1e-3,
-    repeats: int = 9,
+    repeats: int = 60,
     motion: ConingMotion | None = None,
-    min_time: float = 5e-3,
+    min_time: float = 1e-3,
+    blocks_of: int = 5,
 ) -> dict:
     """Time every scheme on both representations side by side, and measure its accuracy.
 
@@ -491,14 +492,18 @@ def cost_accuracy(
         Interleaved samples per kernel.
     motion : ConingMotion, optional
     min_time : float
-        Target seconds per sample.
+        Target seconds per sample (short samples are less often interrupted by other load).
+    blocks_of : int
+        Number of blocks the repeats are split into for the interval.
 
     Returns
     -------
     dict
-        ``"ns_per_step"``: ``(rep, method)`` to the median ns per step; ``"ratio"``: method to
-        the median over repeats of (matrix time / quaternion time) measured in the same repeat;
-        ``"ratio_interval"``: method to the (min, max) of those per-repeat ratios;
+        ``"ns_per_step"``: ``(rep, method)`` to the fastest sample's ns per step;
+        ``"ratio"``: method to (matrix time / quaternion time) from the fastest samples;
+        ``"ratio_interval"``: method to the (min, max) of the same ratio computed within each of
+        ``blocks_of`` consecutive blocks of repeats; ``"ratio_median"``: method to the median of
+        the per-repeat ratios (sensitive to load, kept for transparency);
         ``"error"``: ``(rep, method)`` to the angle error (rad) against the closed form after
         ``n_steps``; ``"n_steps"``, ``"dt"``, ``"repeats"``.
     """
@@ -523,18 +528,24 @@ def cost_accuracy(
     names = {f"{r}|{m}": f for (r, m), f in thunks.items()}
     with single_threaded_blas():
         res = time_side_by_side(names, n=n_steps, repeats=repeats, min_time=min_time)
-    ns = {k: res.ns_per_element(f"{k[0]}|{k[1]}") for k in thunks}
-    ratio, interval = {}, {}
+    ratio, interval, median = {}, {}, {}
     for method in methods:
-        per = np.asarray(res.samples[f"matrix|{method}"]) / np.asarray(
-            res.samples[f"quaternion|{method}"]
-        )
-        ratio[method] = float(np.median(per))
-        interval[method] = (float(per.min()), float(per.max()))
+        tq = np.asarray(res.samples[f"quaternion|{method}"])
+        tm = np.asarray(res.samples[f"matrix|{method}"])
+        # On a shared machine a sample can only be slowed down, never sped up, so the fastest
+        # sample of each kernel is the best estimate of its own cost; the blocks of repeats give
+        # the spread of that estimate.
+        ratio[method] = float(tm.min() / tq.min())
+        blocks = np.array_split(np.arange(len(tq)), min(blocks_of, len(tq)))
+        per_block = [tm[b].min() / tq[b].min() for b in blocks]
+        interval[method] = (float(min(per_block)), float(max(per_block)))
+        median[method] = float(np.median(tm / tq))
+    ns = {k: min(res.samples[f"{k[0]}|{k[1]}"]) * 1e9 / n_steps for k in thunks}
     return {
         "ns_per_step": ns,
         "ratio": ratio,
         "ratio_interval": interval,
+        "ratio_median": median,
         "error": error,
         "n_steps": n_steps,
         "dt": dt,
@@ -632,7 +643,12 @@ def gyro_drift(
 
 
 def verdict_measurements(
-    n_steps: int = 20_000, dt: float = 1e-3, repeats: int = 9, gyro_seconds: float = 600.0
+    n_steps: int = 2_000,
+    dt: float = 1e-3,
+    repeats: int = 60,
+    gyro_seconds: float = 600.0,
+    cost: dict | None = None,
+    gyro: dict | None = None,
 ) -> dict:
     """Measurements for the verdict's "integrate angular velocity" row, as a plain dict.
 
@@ -640,12 +656,22 @@ def verdict_measurements(
     timed side by side (:func:`cost_accuracy`), its error on coning motion, and the arithmetic
     drift of a long float32 gyroscope run (:func:`gyro_drift`).
 
+    Parameters
+    ----------
+    n_steps, dt, repeats
+        As :func:`cost_accuracy`.
+    gyro_seconds : float
+        Simulated seconds of :func:`gyro_drift`.
+    cost, gyro : dict, optional
+        Results of :func:`cost_accuracy` and :func:`gyro_drift` already computed (the chapter's),
+        used instead of measuring again.
+
     Returns
     -------
     dict
-        ``"integration_ns"``: ``{"quaternion": ns, "matrix": ns}`` per step (median);
-        ``"integration_ratio"``: matrix time over quaternion time (median of per-repeat ratios);
-        ``"integration_ratio_interval"``: ``(min, max)`` of the per-repeat ratios;
+        ``"integration_ns"``: ``{"quaternion": ns, "matrix": ns}`` per step (fastest sample);
+        ``"integration_ratio"``: matrix time over quaternion time (fastest samples);
+        ``"integration_ratio_interval"``: its (min, max) over blocks of repeats;
         ``"integration_angle_error"``: ``{"quaternion": rad, "matrix": rad}``, the angle from
         the closed-form coning attitude after ``n_steps`` noise-free float64 steps of ``dt``;
         ``"integration_drift_float32"``: ``{"quaternion": rad, "matrix": rad}``, the angle
@@ -653,8 +679,8 @@ def verdict_measurements(
         trace at 1 kHz (the arithmetic drift of each representation in single precision);
         ``"integration_steps"``, ``"integration_gyro_steps"``, ``"integration_repeats"``.
     """
-    ca = cost_accuracy(n_steps=n_steps, dt=dt, repeats=repeats)
-    g = gyro_drift(duration=gyro_seconds)
+    ca = cost if cost is not None else cost_accuracy(n_steps=n_steps, dt=dt, repeats=repeats)
+    g = gyro if gyro is not None else gyro_drift(duration=gyro_seconds)
     return {
         "integration_ns": {r: ca["ns_per_step"][(r, "exact")] for r in ("quaternion", "matrix")},
         "integration_ratio": ca["ratio"]["exact"],
@@ -663,7 +689,7 @@ def verdict_measurements(
         "integration_drift_float32": {
             r: float(g["arithmetic_error"][(r, "float32")][-1]) for r in ("quaternion", "matrix")
         },
-        "integration_steps": n_steps,
+        "integration_steps": ca["n_steps"],
         "integration_gyro_steps": g["n_steps"],
-        "integration_repeats": repeats,
+        "integration_repeats": ca["repeats"],
     }
