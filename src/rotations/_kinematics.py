@@ -7,7 +7,8 @@ vectors, radians. A *body* angular velocity ``ω`` is expressed in the moving fr
 
 :func:`integrate_angular_velocity` steps a unit quaternion forward with ``ω`` held constant over
 each step (zeroth-order hold). The loop over steps is sequential, so it is a compiled kernel
-(:func:`rotations._jit.kernel`); the kernel computes in the dtype of its arrays, so the comparison
+(:func:`rotations._jit.kernel`, in :mod:`rotations._kinematics_kernels`, imported on first use
+because numba imports SciPy); the kernel computes in the dtype of its arrays, so the comparison
 chapter can run it in float32 as well.
 """
 
@@ -19,7 +20,6 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import _kernels as K
-from ._jit import kernel
 from ._validation import as_float_array, parse_seq
 
 F64 = NDArray[np.float64]
@@ -69,86 +69,6 @@ def check_steps(omega: ArrayLike, dt: object) -> tuple[F64, float]:
     return w, h
 
 
-# ---- compiled kernels ----------------------------------------------------------------------
-
-
-@kernel
-def _qdot(w, x, y, z, a, b, c, s, half):
-    """``½ q ⊗ (0, ω)`` (s = 1) or ``½ (0, ω) ⊗ q`` (s = -1): ``(w', x', y', z')``."""
-    # q ⊗ (0, v) = (-u·v, w v + u × v); (0, v) ⊗ q = (-u·v, w v - u × v)
-    cx = y * c - z * b
-    cy = z * a - x * c
-    cz = x * b - y * a
-    return (
-        -half * (x * a + y * b + z * c),
-        half * (w * a + s * cx),
-        half * (w * b + s * cy),
-        half * (w * c + s * cz),
-    )
-
-
-@kernel
-def _integrate_quaternion(q0, omega, k, method, s, out):
-    """Step ``q0`` through the rows of ``omega``; ``k`` holds constants in the arrays' dtype.
-
-    ``k = (dt, dt/2, dt/6, 1/2, 2, 1, 1/48, 1/3840, small)``. Every step ends by dividing by
-    the norm.
-    """
-    dt, dt2, dt6, half, two, one = k[0], k[1], k[2], k[3], k[4], k[5]
-    c48, c3840, small = k[6], k[7], k[8]
-    w, x, y, z = q0[0], q0[1], q0[2], q0[3]
-    for i in range(omega.shape[0]):
-        a, b, c = omega[i, 0], omega[i, 1], omega[i, 2]
-        if method == 0:
-            # q ⊗ Exp(ω dt) (body) or Exp(ω dt) ⊗ q (world), Exp(v) = (cos θ/2, sin(θ/2) v/θ)
-            va, vb, vc = a * dt, b * dt, c * dt
-            th = math.sqrt(va * va + vb * vb + vc * vc)
-            if th < small:
-                t2 = th * th
-                f = half - t2 * c48 + t2 * t2 * c3840
-            else:
-                f = math.sin(half * th) / th
-            dw, dx, dy, dz = math.cos(half * th), f * va, f * vb, f * vc
-            if s == 1:
-                pw, px, py, pz = w, x, y, z
-                rw, rx, ry, rz = dw, dx, dy, dz
-            else:
-                pw, px, py, pz = dw, dx, dy, dz
-                rw, rx, ry, rz = w, x, y, z
-            nw = pw * rw - px * rx - py * ry - pz * rz
-            nx = pw * rx + px * rw + py * rz - pz * ry
-            ny = pw * ry - px * rz + py * rw + pz * rx
-            nz = pw * rz + px * ry - py * rx + pz * rw
-        elif method == 1:
-            k1w, k1x, k1y, k1z = _qdot(w, x, y, z, a, b, c, s, half)
-            nw, nx, ny, nz = w + dt * k1w, x + dt * k1x, y + dt * k1y, z + dt * k1z
-        elif method == 2:
-            k1w, k1x, k1y, k1z = _qdot(w, x, y, z, a, b, c, s, half)
-            k2w, k2x, k2y, k2z = _qdot(
-                w + dt2 * k1w, x + dt2 * k1x, y + dt2 * k1y, z + dt2 * k1z, a, b, c, s, half
-            )
-            nw, nx, ny, nz = w + dt * k2w, x + dt * k2x, y + dt * k2y, z + dt * k2z
-        else:
-            k1w, k1x, k1y, k1z = _qdot(w, x, y, z, a, b, c, s, half)
-            k2w, k2x, k2y, k2z = _qdot(
-                w + dt2 * k1w, x + dt2 * k1x, y + dt2 * k1y, z + dt2 * k1z, a, b, c, s, half
-            )
-            k3w, k3x, k3y, k3z = _qdot(
-                w + dt2 * k2w, x + dt2 * k2x, y + dt2 * k2y, z + dt2 * k2z, a, b, c, s, half
-            )
-            k4w, k4x, k4y, k4z = _qdot(
-                w + dt * k3w, x + dt * k3x, y + dt * k3y, z + dt * k3z, a, b, c, s, half
-            )
-            nw = w + dt6 * (k1w + two * (k2w + k3w) + k4w)
-            nx = x + dt6 * (k1x + two * (k2x + k3x) + k4x)
-            ny = y + dt6 * (k1y + two * (k2y + k3y) + k4y)
-            nz = z + dt6 * (k1z + two * (k2z + k3z) + k4z)
-        r = one / math.sqrt(nw * nw + nx * nx + ny * ny + nz * nz)
-        w, x, y, z = nw * r, nx * r, ny * r, nz * r
-        out[i, 0], out[i, 1], out[i, 2], out[i, 3] = w, x, y, z
-    return out
-
-
 def quaternion_constants(dt: float, dtype: type = np.float64) -> np.ndarray:
     """The constants array ``k`` of the quaternion kernel, in ``dtype``."""
     return np.array(
@@ -160,11 +80,13 @@ def integrate_quaternion_kernel(
     q0: np.ndarray, omega: np.ndarray, dt: float, method: int, sign: int
 ) -> np.ndarray:
     """Run the compiled kernel on validated arrays, in their dtype (float32 or float64)."""
+    from ._kinematics_kernels import integrate_quaternion
+
     dtype = omega.dtype.type
     out = np.empty((omega.shape[0], 4), dtype=dtype)
     q = np.ascontiguousarray(q0, dtype=dtype)
     w = np.ascontiguousarray(omega)
-    return _integrate_quaternion(q, w, quaternion_constants(dt, dtype), method, sign, out)
+    return integrate_quaternion(q, w, quaternion_constants(dt, dtype), method, sign, out)
 
 
 def integrate_angular_velocity(

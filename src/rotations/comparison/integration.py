@@ -1,7 +1,8 @@
 """Integrating angular velocity as quaternions and as matrices: accuracy, order, cost and drift.
 
 The matrix schemes here mirror :func:`rotations.integrate_angular_velocity` step for step, with
-the same care: one compiled kernel (:func:`rotations._jit.kernel`) per representation, the same
+the same care: one compiled kernel (:func:`rotations._jit.kernel`, in
+:mod:`._integration_kernels`, imported on first use) per representation, the same
 constants in the arrays' own dtype, the same four schemes on ``Ṙ = R [ω]x`` (body) or
 ``Ṙ = [ω]x R`` (world), and a re-projection after every step (Gram-Schmidt on the columns for a
 matrix, division by the norm for a quaternion).
@@ -21,9 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .._jit import kernel
 from .._kinematics import (
-    _qdot,
     check_frame,
     check_method,
     check_steps,
@@ -50,130 +49,6 @@ __all__ = [
 ]
 
 
-# ---- the matrix kernel -----------------------------------------------------------------------
-
-
-@kernel
-def _mdot(R, a, b, c, s, out):
-    """``out = R [ω]x`` (s = 1: every row r becomes r x ω) or ``[ω]x R`` (s = -1: every column
-    c becomes ω x c)."""
-    if s == 1:
-        for i in range(3):
-            r0, r1, r2 = R[i, 0], R[i, 1], R[i, 2]
-            out[i, 0] = r1 * c - r2 * b
-            out[i, 1] = r2 * a - r0 * c
-            out[i, 2] = r0 * b - r1 * a
-    else:
-        for j in range(3):
-            c0, c1, c2 = R[0, j], R[1, j], R[2, j]
-            out[0, j] = b * c2 - c * c1
-            out[1, j] = c * c0 - a * c2
-            out[2, j] = a * c1 - b * c0
-
-
-@kernel
-def _gram_schmidt(R, one):
-    """Re-orthonormalise ``R`` in place: e1 = c0/|c0|, e2 = the unit rest of c1, e3 = e1 x e2."""
-    x0, y0, z0 = R[0, 0], R[1, 0], R[2, 0]
-    r = one / math.sqrt(x0 * x0 + y0 * y0 + z0 * z0)
-    x0, y0, z0 = x0 * r, y0 * r, z0 * r
-    x1, y1, z1 = R[0, 1], R[1, 1], R[2, 1]
-    d = x0 * x1 + y0 * y1 + z0 * z1
-    x1, y1, z1 = x1 - d * x0, y1 - d * y0, z1 - d * z0
-    r = one / math.sqrt(x1 * x1 + y1 * y1 + z1 * z1)
-    x1, y1, z1 = x1 * r, y1 * r, z1 * r
-    R[0, 0], R[1, 0], R[2, 0] = x0, y0, z0
-    R[0, 1], R[1, 1], R[2, 1] = x1, y1, z1
-    R[0, 2] = y0 * z1 - z0 * y1
-    R[1, 2] = z0 * x1 - x0 * z1
-    R[2, 2] = x0 * y1 - y0 * x1
-
-
-@kernel
-def _integrate_matrix(R0, omega, k, method, s, out):
-    """Step ``R0`` through the rows of ``omega``; ``k`` as in the quaternion kernel.
-
-    ``k = (dt, dt/2, dt/6, 1/2, 2, 1, 1/6, 1/24, small)``.
-    """
-    dt, dt2, dt6, half, two, one = k[0], k[1], k[2], k[3], k[4], k[5]
-    c6, c24, small = k[6], k[7], k[8]
-    R = R0.copy()
-    k1 = np.empty_like(R)
-    k2 = np.empty_like(R)
-    k3 = np.empty_like(R)
-    k4 = np.empty_like(R)
-    T = np.empty_like(R)
-    D = np.empty_like(R)
-    for n in range(omega.shape[0]):
-        a, b, c = omega[n, 0], omega[n, 1], omega[n, 2]
-        if method == 0:
-            # Rodrigues: D = I + (sin θ/θ) K + ((1 - cos θ)/θ²) K², K = [ω dt]x
-            va, vb, vc = a * dt, b * dt, c * dt
-            t2 = va * va + vb * vb + vc * vc
-            th = math.sqrt(t2)
-            if th < small:
-                f1 = one - t2 * c6
-                f2 = half - t2 * c24
-            else:
-                f1 = math.sin(th) / th
-                sh = math.sin(half * th)
-                f2 = two * sh * sh / t2
-            D[0, 0] = one - f2 * (vb * vb + vc * vc)
-            D[1, 1] = one - f2 * (va * va + vc * vc)
-            D[2, 2] = one - f2 * (va * va + vb * vb)
-            D[0, 1] = f2 * va * vb - f1 * vc
-            D[1, 0] = f2 * va * vb + f1 * vc
-            D[0, 2] = f2 * va * vc + f1 * vb
-            D[2, 0] = f2 * va * vc - f1 * vb
-            D[1, 2] = f2 * vb * vc - f1 * va
-            D[2, 1] = f2 * vb * vc + f1 * va
-            for i in range(3):
-                for j in range(3):
-                    if s == 1:
-                        T[i, j] = R[i, 0] * D[0, j] + R[i, 1] * D[1, j] + R[i, 2] * D[2, j]
-                    else:
-                        T[i, j] = D[i, 0] * R[0, j] + D[i, 1] * R[1, j] + D[i, 2] * R[2, j]
-            for i in range(3):
-                for j in range(3):
-                    R[i, j] = T[i, j]
-        elif method == 1:
-            _mdot(R, a, b, c, s, k1)
-            for i in range(3):
-                for j in range(3):
-                    R[i, j] = R[i, j] + dt * k1[i, j]
-        elif method == 2:
-            _mdot(R, a, b, c, s, k1)
-            for i in range(3):
-                for j in range(3):
-                    T[i, j] = R[i, j] + dt2 * k1[i, j]
-            _mdot(T, a, b, c, s, k2)
-            for i in range(3):
-                for j in range(3):
-                    R[i, j] = R[i, j] + dt * k2[i, j]
-        else:
-            _mdot(R, a, b, c, s, k1)
-            for i in range(3):
-                for j in range(3):
-                    T[i, j] = R[i, j] + dt2 * k1[i, j]
-            _mdot(T, a, b, c, s, k2)
-            for i in range(3):
-                for j in range(3):
-                    T[i, j] = R[i, j] + dt2 * k2[i, j]
-            _mdot(T, a, b, c, s, k3)
-            for i in range(3):
-                for j in range(3):
-                    T[i, j] = R[i, j] + dt * k3[i, j]
-            _mdot(T, a, b, c, s, k4)
-            for i in range(3):
-                for j in range(3):
-                    R[i, j] = R[i, j] + dt6 * (k1[i, j] + two * (k2[i, j] + k3[i, j]) + k4[i, j])
-        _gram_schmidt(R, one)
-        for i in range(3):
-            for j in range(3):
-                out[n, i, j] = R[i, j]
-    return out
-
-
 def matrix_constants(dt: float, dtype: type = np.float64) -> np.ndarray:
     """The constants array ``k`` of the matrix kernel, in ``dtype``."""
     return np.array([dt, dt / 2, dt / 6, 0.5, 2.0, 1.0, 1.0 / 6.0, 1.0 / 24.0, 1e-4], dtype=dtype)
@@ -183,10 +58,12 @@ def integrate_matrix_kernel(
     R0: np.ndarray, omega: np.ndarray, dt: float, method: int, sign: int
 ) -> np.ndarray:
     """Run the compiled matrix kernel on validated arrays, in their dtype."""
+    from ._integration_kernels import integrate_matrix
+
     dtype = omega.dtype.type
     out = np.empty((omega.shape[0], 3, 3), dtype=dtype)
     R = np.ascontiguousarray(R0, dtype=dtype)
-    return _integrate_matrix(R, np.ascontiguousarray(omega), matrix_constants(dt, dtype), method,
+    return integrate_matrix(R, np.ascontiguousarray(omega), matrix_constants(dt, dtype), method,
                              sign, out)  # fmt: skip
 
 
@@ -231,8 +108,10 @@ def integrate_angular_velocity_matrix(
     R = as_float_array(R0, "R0", (3, 3), "rotation matrix")
     if R.shape != (3, 3):
         raise ValueError(f"R0: expected one matrix of shape (3, 3), got shape {R.shape}")
+    from ._integration_kernels import gram_schmidt
+
     R = R.copy()
-    _gram_schmidt(R, 1.0)
+    gram_schmidt(R, 1.0)
     return integrate_matrix_kernel(R, w, h, code, sign)
 
 
@@ -401,38 +280,6 @@ def convergence_study(
     )
 
 
-@kernel
-def _rk4_sampled(q0, omega, k, s, out):
-    """RK4 on ``q̇`` with the rate sampled at each step's start, middle and end.
-
-    ``omega`` has ``2n + 1`` rows: the rate at ``t_0, t_0 + h/2, t_1, t_1 + h/2, ..., t_n``.
-    """
-    dt, dt2, dt6, half, two, one = k[0], k[1], k[2], k[3], k[4], k[5]
-    w, x, y, z = q0[0], q0[1], q0[2], q0[3]
-    for i in range(out.shape[0]):
-        a0, b0, c0 = omega[2 * i, 0], omega[2 * i, 1], omega[2 * i, 2]
-        am, bm, cm = omega[2 * i + 1, 0], omega[2 * i + 1, 1], omega[2 * i + 1, 2]
-        a1, b1, c1 = omega[2 * i + 2, 0], omega[2 * i + 2, 1], omega[2 * i + 2, 2]
-        k1w, k1x, k1y, k1z = _qdot(w, x, y, z, a0, b0, c0, s, half)
-        k2w, k2x, k2y, k2z = _qdot(
-            w + dt2 * k1w, x + dt2 * k1x, y + dt2 * k1y, z + dt2 * k1z, am, bm, cm, s, half
-        )
-        k3w, k3x, k3y, k3z = _qdot(
-            w + dt2 * k2w, x + dt2 * k2x, y + dt2 * k2y, z + dt2 * k2z, am, bm, cm, s, half
-        )
-        k4w, k4x, k4y, k4z = _qdot(
-            w + dt * k3w, x + dt * k3x, y + dt * k3y, z + dt * k3z, a1, b1, c1, s, half
-        )
-        nw = w + dt6 * (k1w + two * (k2w + k3w) + k4w)
-        nx = x + dt6 * (k1x + two * (k2x + k3x) + k4x)
-        ny = y + dt6 * (k1y + two * (k2y + k3y) + k4y)
-        nz = z + dt6 * (k1z + two * (k2z + k3z) + k4z)
-        r = one / math.sqrt(nw * nw + nx * nx + ny * ny + nz * nz)
-        w, x, y, z = nw * r, nx * r, ny * r, nz * r
-        out[i, 0], out[i, 1], out[i, 2], out[i, 3] = w, x, y, z
-    return out
-
-
 def sampled_rk4_study(
     motion: ConingMotion | None = None, duration: float = 1.3, counts: ArrayLike | None = None
 ) -> dict:
@@ -448,6 +295,7 @@ def sampled_rk4_study(
         ``"steps"`` (s), ``"errors"`` (rad, against the closed form at ``duration``), ``"order"``.
     """
     from .._kinematics import quaternion_constants
+    from ._integration_kernels import rk4_sampled
 
     motion = motion or ConingMotion()
     counts = np.asarray(counts if counts is not None else 2 ** np.arange(3, 15), dtype=int)
@@ -458,7 +306,7 @@ def sampled_rk4_study(
         h = duration / n
         w = motion.angular_velocity(0.5 * h * np.arange(2 * n + 1))
         out = np.empty((int(n), 4))
-        q = _rk4_sampled(q0, w, quaternion_constants(h), 1, out)[-1]
+        q = rk4_sampled(q0, w, quaternion_constants(h), 1, out)[-1]
         errors.append(float(quaternion_angle_distance(q, q_true)))
     steps = duration / counts
     return {"steps": steps, "errors": np.asarray(errors), "order": fit_order(steps, errors)}
