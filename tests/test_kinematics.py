@@ -285,3 +285,45 @@ def test_derivations_agree_with_the_numeric_code() -> None:
             assert abs(value - 4) < 0.2
         else:
             assert value < 1e-12, (name, value)
+
+
+def test_kernels_keep_float32() -> None:
+    from rotations._kinematics import integrate_quaternion_kernel
+
+    rng = np.random.default_rng(4)
+    w = rng.normal(size=(500, 3))
+    q0 = rt.random_quaternion(rng=rng)
+    for code in range(4):
+        q32 = integrate_quaternion_kernel(
+            q0.astype(np.float32), w.astype(np.float32), 1e-3, code, 1
+        )
+        R32 = ig.integrate_matrix_kernel(rt.matrix_from_quaternion(q0).astype(np.float32),
+                                         w.astype(np.float32), 1e-3, code, 1)  # fmt: skip
+        q64 = integrate_quaternion_kernel(q0, w, 1e-3, code, 1)
+        assert q32.dtype == np.float32 and R32.dtype == np.float32
+        err = rt.quaternion_angle_distance(q32.astype(float), q64).max()
+        assert 0 < err < 1e-4
+
+
+def test_figures_and_scene() -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from rotations.figures import kinematics as fk
+
+    conv = ig.convergence_study(counts=[8, 16, 32])
+    f = fk.convergence_figure(conv, ig.sampled_rk4_study(counts=[8, 16, 32]))
+    assert len(f.axes) == 2
+    plt.close(f)
+    g = ig.gyro_drift(duration=2.0, checkpoints=4)
+    f = fk.gyro_figure(g)
+    plt.close(f)
+    scene = fk.coning_scene()
+    assert scene.frame_count == 25
+    assert len(scene.to_html()) < 300 * 1024
+    _, truth, integrated = fk.coning_scene_runs()
+    assert rt.quaternion_angle_distance(truth[-1], integrated[-1]) > np.radians(5)
+    table = fk.cost_table(ig.cost_accuracy(n_steps=200, repeats=5, min_time=1e-4))
+    assert table.count("<tr>") == 5
