@@ -43,6 +43,7 @@ bibtex_bibfiles:
   - book/bib/estimation.bib
   - book/bib/euler-gimbal.bib
   - book/bib/interpolation.bib
+  - book/bib/kinematics.bib
   - book/bib/objects-transforms.bib
   - book/bib/parametrizations.bib
   - book/bib/rotating-conventions.bib

@@ -30,6 +30,7 @@ parts:
     chapters:
       - file: notebooks/12_parametrizations
       - file: notebooks/13_splines
+      - file: notebooks/14_kinematics
       - file: notebooks/15_estimation
   - caption: The verdict
     numbered: true

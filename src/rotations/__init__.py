@@ -27,6 +27,12 @@ from ._euler import (
 )
 from ._gibbs import GIBBS_W_TOL, gibbs_from_quaternion, quaternion_from_gibbs
 from ._interpolation import euler_lerp, matrix_lerp, nlerp, slerp
+from ._kinematics import (
+    angular_velocity_from_euler_rates,
+    angular_velocity_from_quaternion_rate,
+    integrate_angular_velocity,
+    quaternion_rate_from_angular_velocity,
+)
 from ._matrix import (
     ROTATION_ATOL,
     axis_angle_from_matrix,
@@ -59,6 +65,14 @@ from ._quaternion import (
 )
 from ._quaternion_exp import quaternion_exp, quaternion_log, quaternion_power
 from ._random import random_quaternion, random_rotation_matrix
+from ._so3 import (
+    hat,
+    left_jacobian,
+    left_jacobian_inverse,
+    right_jacobian,
+    right_jacobian_inverse,
+    vee,
+)
 from ._swing_twist import swing_twist
 from ._validation import GimbalLockWarning
 
@@ -70,6 +84,8 @@ __all__ = [
     "SKEW_RTOL",
     "GimbalLockWarning",
     "align_vectors",
+    "angular_velocity_from_euler_rates",
+    "angular_velocity_from_quaternion_rate",
     "axis_angle_from_matrix",
     "axis_angle_from_quaternion",
     "cayley_from_matrix",
@@ -80,9 +96,13 @@ __all__ = [
     "euler_lerp",
     "geodesic_mean_quaternion",
     "gibbs_from_quaternion",
+    "hat",
     "identity_matrix",
     "identity_quaternion",
+    "integrate_angular_velocity",
     "is_rotation_matrix",
+    "left_jacobian",
+    "left_jacobian_inverse",
     "matrix_from_axis_angle",
     "matrix_from_cayley",
     "matrix_from_euler",
@@ -111,11 +131,15 @@ __all__ = [
     "quaternion_norm",
     "quaternion_normalize",
     "quaternion_power",
+    "quaternion_rate_from_angular_velocity",
     "random_quaternion",
     "random_rotation_matrix",
+    "right_jacobian",
+    "right_jacobian_inverse",
     "rotate_vectors",
     "rotation_vector_from_matrix",
     "rotation_vector_from_quaternion",
     "slerp",
     "swing_twist",
+    "vee",
 ]
