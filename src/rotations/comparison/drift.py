@@ -323,7 +323,9 @@ def choose_steps(
 
 
 def renormalisation_errors(n: int = 10**4, noise: float = 1e-6, seed: int = 0) -> dict:
-    """Error left by each renormalisation of slightly perturbed rotations, and how far it moves.
+    """Error left by each renormalisation of slightly perturbed rotations, as angles.
+
+    Each method is the compiled kernel of :mod:`.kernels` the timings measure.
 
     Parameters
     ----------
@@ -337,34 +339,45 @@ def renormalisation_errors(n: int = 10**4, noise: float = 1e-6, seed: int = 0) -
     Returns
     -------
     dict
-        Method (``"quaternion (divide by norm)"``, ``"matrix (Gram-Schmidt)"``, ``"matrix (SVD)"``)
-        to ``{"before": ..., "after": ..., "moved": ...}``: the worst norm or orthogonality error
-        before and after, and the worst angle (radians) between the result and the nearest
-        rotation (the SVD result) of the same input.
+        Method (``"quaternion (divide by norm)"``, ``"matrix (Gram-Schmidt)"``, ``"matrix
+        (Björck step)"``, ``"matrix (SVD)"``) to ``{"before", "after", "moved", "from_true"}``:
+        the worst norm or orthogonality error before and after; the worst angle (radians)
+        between the result (projected onto the rotations) and the nearest rotation of the same
+        input (what the repair itself turns; the nearest unit quaternion of ``q`` is ``q/|q|``);
+        and the worst angle between the result and the rotation before the perturbation.
     """
     from .. import quaternion_angle_distance, random_quaternion
+    from . import kernels as K
 
     rng = np.random.default_rng(seed)
     q = random_quaternion(n, rng)
+    R = matrix_from_quaternion(q)
     noisy_q = q + noise * rng.normal(size=q.shape)
-    noisy_R = matrix_from_quaternion(q) + noise * rng.normal(size=(n, 3, 3))
-    svd = nearest_rotation_matrix(noisy_R)
-    gs = gram_schmidt(noisy_R)
-    qn = normalize_quaternions(noisy_q)
-    return {
+    noisy_R = R + noise * rng.normal(size=(n, 3, 3))
+    qn = np.empty_like(noisy_q)
+    K.quaternion_normalize(noisy_q, qn)
+    nearest = np.empty_like(noisy_R)
+    K.matrix_polar_svd(noisy_R, nearest)
+    out = {
         "quaternion (divide by norm)": {
             "before": float(norm_error(noisy_q).max()),
             "after": float(norm_error(qn).max()),
             "moved": float(quaternion_angle_distance(qn, noisy_q).max()),
-        },
-        "matrix (Gram-Schmidt)": {
-            "before": float(orthogonality_error(noisy_R).max()),
-            "after": float(orthogonality_error(gs).max()),
-            "moved": float(_angle_between(gs, svd).max()),
-        },
-        "matrix (SVD)": {
-            "before": float(orthogonality_error(noisy_R).max()),
-            "after": float(orthogonality_error(svd).max()),
-            "moved": 0.0,
-        },
+            "from_true": float(quaternion_angle_distance(qn, q).max()),
+        }
     }
+    for name, f in (
+        ("matrix (Gram-Schmidt)", K.matrix_gram_schmidt),
+        ("matrix (Björck step)", K.matrix_bjorck),
+        ("matrix (SVD)", K.matrix_polar_svd),
+    ):
+        res = np.empty_like(noisy_R)
+        f(noisy_R, res)
+        projected = nearest_rotation_matrix(res)
+        out[name] = {
+            "before": float(orthogonality_error(noisy_R).max()),
+            "after": float(orthogonality_error(res).max()),
+            "moved": float(_angle_between(projected, nearest).max()),
+            "from_true": float(_angle_between(projected, R).max()),
+        }
+    return out

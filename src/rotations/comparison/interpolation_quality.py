@@ -26,7 +26,13 @@ from .. import (
     slerp,
 )
 
-__all__ = ["METHODS", "InterpolationQuality", "interpolation_paths", "interpolation_quality"]
+__all__ = [
+    "METHODS",
+    "InterpolationQuality",
+    "geodesic_quality",
+    "interpolation_paths",
+    "interpolation_quality",
+]
 
 METHODS = ("Euler-angle lerp", "matrix lerp + SVD", "nlerp", "slerp")
 
@@ -133,3 +139,53 @@ def interpolation_quality(
     return InterpolationQuality(
         t=t, geodesic=geodesic, speed=speed, variation=variation, excess=excess
     )
+
+
+def geodesic_quality(n_pairs: int = 200, n_samples: int = 33, seed: int = 0) -> dict:
+    """Speed variation and excess length of the compiled interpolants of the timing comparison.
+
+    The candidates are the kernels of :mod:`.kernels`: ``"slerp"``, ``"nlerp"`` and ``"matrix
+    geodesic"`` (``R0 exp(t log(R0ᵀ R1))``, its samples turned into quaternions to measure
+    angles), on seeded random pairs.
+
+    Parameters
+    ----------
+    n_pairs : int
+        Random pairs (uniform on SO(3)).
+    n_samples : int
+        Evenly spaced samples of ``t`` in ``[0, 1]`` per pair.
+    seed : int
+        Seed of the pairs.
+
+    Returns
+    -------
+    dict
+        ``"variation"`` and ``"excess"``: candidate to the largest speed variation
+        ``(max - min) / mean`` and the largest excess length ``length / geodesic - 1`` over the
+        pairs; ``"max_difference"``: the largest entrywise difference between the matrix
+        geodesic and the matrix of slerp at the same ``t``.
+    """
+    from .. import matrix_from_quaternion, quaternion_from_matrix
+    from . import kernels as K
+
+    rng = np.random.default_rng(seed)
+    q0, q1 = random_quaternion(n_pairs, rng), random_quaternion(n_pairs, rng)
+    t = np.linspace(0.0, 1.0, n_samples)
+    a = np.repeat(q0, n_samples, axis=0)
+    b = np.repeat(q1, n_samples, axis=0)
+    tt = np.tile(t, n_pairs)
+    A, B = matrix_from_quaternion(a), matrix_from_quaternion(b)
+    s4, n4, g9 = np.empty_like(a), np.empty_like(a), np.empty_like(A)
+    K.interpolate_slerp(a, b, tt, s4)
+    K.interpolate_nlerp(a, b, tt, n4)
+    K.interpolate_matrix_geodesic(A, B, tt, g9)
+    paths = {"slerp": s4, "nlerp": n4, "matrix geodesic": quaternion_from_matrix(g9)}
+    geodesic = quaternion_angle_distance(q0, q1)
+    variation, excess = {}, {}
+    for name, path in paths.items():
+        path = path.reshape(n_pairs, n_samples, 4)
+        step = quaternion_angle_distance(path[:, :-1], path[:, 1:])
+        variation[name] = float(np.max((step.max(axis=1) - step.min(axis=1)) / step.mean(axis=1)))
+        excess[name] = float(np.max(step.sum(axis=1) / geodesic - 1.0))
+    diff = float(np.abs(matrix_from_quaternion(s4) - g9).max())
+    return {"variation": variation, "excess": excess, "max_difference": diff}

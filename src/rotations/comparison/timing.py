@@ -20,16 +20,22 @@ from dataclasses import dataclass, field
 import numpy as np
 
 __all__ = [
+    "COMPILED_GROUPS",
     "GROUPS",
+    "SMALLER",
     "WORDS_MOVED",
     "SideBySide",
     "apply_matrix",
     "blas_threads",
     "calibrate_number",
     "choose_n",
+    "compiled_suite",
     "machine_info",
+    "measure_compiled",
     "measure_operations",
+    "numpy_versus_compiled",
     "operation_suite",
+    "prediction_rows",
     "single_threaded_blas",
     "time_side_by_side",
 ]
@@ -185,6 +191,58 @@ class SideBySide:
     def ratio(self, a: str, b: str) -> float:
         """Median time of ``a`` over median time of ``b`` (above 1: ``a`` is slower)."""
         return self.seconds[a] / self.seconds[b]
+
+    def paired_ratios(self, a: str, b: str) -> np.ndarray:
+        """Per-repeat ratios ``a / b``: the two samples of each repeat were taken side by side."""
+        return np.asarray(self.samples[a]) / np.asarray(self.samples[b])
+
+    def fast(self, name: str, quantile: float = 0.2) -> float:
+        """The ``quantile`` of the per-call sample times of ``name`` (seconds).
+
+        Load on the machine only ever adds time to a sample, so a low quantile estimates the
+        undisturbed time better than the median when the machine is busy.
+        """
+        return float(np.quantile(self.samples[name], quantile))
+
+    def ratio_interval(
+        self,
+        a: str,
+        b: str,
+        level: float = 0.95,
+        quantile: float = 0.2,
+        n_boot: int = 2000,
+        seed: int = 0,
+    ) -> tuple[float, float, float]:
+        """Ratio of the low quantiles of ``a`` and ``b``, and a bootstrap interval for it.
+
+        The repeats are resampled with replacement ``n_boot`` times, keeping the two samples of
+        a repeat together (they were taken side by side); the interval holds the central
+        ``level`` of the resampled ratios. The resampling is seeded, so the interval is a
+        function of the samples alone.
+
+        Returns
+        -------
+        tuple of float
+            ``(ratio, low, high)``, ``ratio = fast(a) / fast(b)``.
+        """
+        sa, sb = np.asarray(self.samples[a]), np.asarray(self.samples[b])
+        rng = np.random.default_rng(seed)
+        idx = rng.integers(0, sa.size, size=(n_boot, sa.size))
+        boot = np.quantile(sa[idx], quantile, axis=1) / np.quantile(sb[idx], quantile, axis=1)
+        tail = 100 * (1 - level) / 2
+        low, high = np.percentile(boot, [tail, 100 - tail])
+        return self.fast(a, quantile) / self.fast(b, quantile), float(low), float(high)
+
+    def ratio_range(self, a: str, b: str, coverage: float = 0.8) -> tuple[float, float]:
+        """The range the paired ratio ``a / b`` fell in on the central ``coverage`` of repeats.
+
+        Wider than the bootstrap interval of the median (it describes single repeats, not their
+        median), so a decision taken against it is harder to flip by the noise of another run.
+        """
+        r = self.paired_ratios(a, b)
+        tail = 100 * (1 - coverage) / 2
+        low, high = np.percentile(r, [tail, 100 - tail])
+        return float(low), float(high)
 
     def spread(self, name: str) -> float:
         """Interquartile range of the samples of ``name`` over their median (noise gauge)."""
@@ -524,3 +582,247 @@ def choose_n(
         if (repeats + 1) * size * per_element <= budget_seconds:
             return int(size)
     return int(sizes[-1])
+
+
+# --- The same jobs as compiled kernels of equal care -------------------------------------------
+
+#: Jobs of :func:`compiled_suite`, each with its reference candidate (the ratio's denominator).
+COMPILED_GROUPS = {
+    "compose": "matrix",
+    "compose Euler angles": "matrix",
+    "rotate many points": "matrix",
+    "rotate one vector each": "matrix",
+    "renormalise": "quaternion (divide by norm)",
+    "renormalise by SVD": "quaternion (divide by norm)",
+    "integration step": "quaternion",
+    "interpolate": "slerp",
+}
+
+#: Jobs bound by arithmetic (trigonometric calls, an SVD) run on a fraction of ``n`` so that the
+#: timing stays short: job -> divisor of ``n``.
+SMALLER = {"compose Euler angles": 10, "integration step": 10, "interpolate": 10,
+           "renormalise by SVD": 100}  # fmt: skip
+
+
+def _compiled_inputs(n: int, seed: int) -> dict:
+    from .. import matrix_from_quaternion, random_quaternion
+
+    rng = np.random.default_rng(seed)
+    p, q = random_quaternion(n, rng), random_quaternion(n, rng)
+    A, B = matrix_from_quaternion(p), matrix_from_quaternion(q)
+    return {"rng": rng, "p": p, "q": q, "A": A, "B": B, "v": rng.normal(size=(n, 3))}
+
+
+def compiled_suite(
+    n: int, groups: tuple[str, ...] | None = None, seed: int = 0, renorm_every: int = 100
+) -> dict[str, dict[str, Thunk]]:
+    """Thunks running the compiled kernels of :mod:`.kernels`, inputs and outputs prepared.
+
+    Parameters
+    ----------
+    n : int
+        Elements per call: rotations (pairs for ``"interpolate"``), points for ``"rotate many
+        points"``, steps for ``"integration step"`` (one body integrated step by step, the
+        angular velocity read afresh each step). The jobs of :data:`SMALLER` use ``n`` divided
+        by the divisor given there.
+    groups : tuple of str, optional
+        Which jobs of :data:`COMPILED_GROUPS` (default all).
+    seed : int
+        Seed of the inputs.
+    renorm_every : int
+        Renormalisation cadence of the integration step (the drift experiment's).
+
+    Returns
+    -------
+    dict
+        Job to ``{candidate: thunk}``; the candidates are the keys of
+        :data:`rotations.comparison.kernels.KERNELS`.
+    """
+    from . import kernels as K
+
+    names = tuple(COMPILED_GROUPS) if groups is None else groups
+    unknown = [g for g in names if g not in COMPILED_GROUPS]
+    if unknown:
+        raise ValueError(f"groups: unknown {unknown}; choose from {list(COMPILED_GROUPS)}")
+    K.warm_up()
+    d = _compiled_inputs(n, seed)
+    p, q, A, B, v, rng = (d[k] for k in ("p", "q", "A", "B", "v", "rng"))
+    o3, o4, o9 = np.empty((n, 3)), np.empty((n, 4)), np.empty((n, 3, 3))
+
+    def part(*arrays, job):
+        m = max(1, n // SMALLER[job])
+        return [np.ascontiguousarray(a[:m]) for a in arrays]
+
+    out: dict[str, dict[str, Thunk]] = {}
+    if "compose" in names:
+        out["compose"] = {
+            "quaternion": lambda: K.quaternion_multiply(p, q, o4),
+            "matrix": lambda: K.matrix_multiply(A, B, o9),
+        }
+    if "compose Euler angles" in names:
+        from .. import euler_from_matrix
+
+        sA, sB, s3, s9 = part(A, B, o3, o9, job="compose Euler angles")
+        sa, sb = euler_from_matrix(sA, "ZYX"), euler_from_matrix(sB, "ZYX")
+        out["compose Euler angles"] = {
+            "matrix": lambda: K.matrix_multiply(sA, sB, s9),
+            "Euler angles, through matrices": lambda: K.euler_compose_via_matrix(sa, sb, s3),
+            "Euler angles, through quaternions": lambda: K.euler_compose_via_quaternion(sa, sb, s3),
+        }
+    if "rotate many points" in names:
+        q1, R1 = np.ascontiguousarray(q[0]), np.ascontiguousarray(B[0])
+        out["rotate many points"] = {
+            "matrix": lambda: K.matrix_apply_one(R1, v, o3),
+            "quaternion, per point": lambda: K.quaternion_apply_one(q1, v, o3),
+            "quaternion, convert once": lambda: K.quaternion_apply_one_convert(q1, v, o3),
+        }
+    if "rotate one vector each" in names:
+        out["rotate one vector each"] = {
+            "matrix": lambda: K.matrix_apply_each(B, v, o3),
+            "quaternion, per point": lambda: K.quaternion_apply_each(q, v, o3),
+            "quaternion, convert each": lambda: K.quaternion_apply_each_convert(q, v, o3),
+        }
+    if "renormalise" in names or "renormalise by SVD" in names:
+        nq = q * (1 + 1e-6 * rng.normal(size=(n, 1)))
+        nR = B + 1e-6 * rng.normal(size=(n, 3, 3))
+    if "renormalise" in names:
+        out["renormalise"] = {
+            "quaternion (divide by norm)": lambda: K.quaternion_normalize(nq, o4),
+            "matrix (Gram-Schmidt)": lambda: K.matrix_gram_schmidt(nR, o9),
+            "matrix (Björck step)": lambda: K.matrix_bjorck(nR, o9),
+        }
+    if "renormalise by SVD" in names:
+        sq, sR, s4, s9 = part(nq, nR, o4, o9, job="renormalise by SVD")
+        out["renormalise by SVD"] = {
+            "quaternion (divide by norm)": lambda: K.quaternion_normalize(sq, s4),
+            "matrix (SVD)": lambda: K.matrix_polar_svd(sR, s9),
+        }
+    if "integration step" in names:
+        (omega,) = part(rng.normal(size=(n, 3)), job="integration step")
+        q0, R0 = np.ascontiguousarray(p[0]), np.ascontiguousarray(A[0])
+        f4, f9 = np.empty(4), np.empty((3, 3))
+        out["integration step"] = {
+            "quaternion": lambda: K.integrate_quaternion(q0, omega, 1e-3, renorm_every, f4),
+            "matrix": lambda: K.integrate_matrix(R0, omega, 1e-3, renorm_every, f9),
+        }
+    if "interpolate" in names:
+        sp_, sq_, sA, sB, s4, s9 = part(p, q, A, B, o4, o9, job="interpolate")
+        t = rng.uniform(size=sp_.shape[0])
+        out["interpolate"] = {
+            "slerp": lambda: K.interpolate_slerp(sp_, sq_, t, s4),
+            "nlerp": lambda: K.interpolate_nlerp(sp_, sq_, t, s4),
+            "matrix geodesic": lambda: K.interpolate_matrix_geodesic(sA, sB, t, s9),
+        }
+    return out
+
+
+def measure_compiled(
+    n: int,
+    groups: tuple[str, ...] | None = None,
+    repeats: int = 15,
+    seed: int = 0,
+    min_time: float = 2e-3,
+    renorm_every: int = 100,
+) -> dict[str, SideBySide]:
+    """Time the compiled jobs of :func:`compiled_suite` side by side, one job at a time.
+
+    Every kernel is compiled (or loaded from numba's cache) and called once before any timing,
+    so no compilation is ever timed. Arguments as :func:`measure_operations`.
+
+    Returns
+    -------
+    dict
+        Job name to :class:`SideBySide`.
+    """
+    suite = compiled_suite(n, groups, seed, renorm_every)
+    with single_threaded_blas():
+        return {
+            g: time_side_by_side(
+                c, n=max(1, n // SMALLER.get(g, 1)), repeats=repeats, min_time=min_time
+            )
+            for g, c in suite.items()
+        }
+
+
+def numpy_versus_compiled(n: int, repeats: int = 15, seed: int = 0, min_time: float = 2e-3):
+    """The same products through numpy and through a fused compiled loop, side by side.
+
+    Candidates: ``"numpy matmul"`` (``np.matmul`` of ``(n, 3, 3)`` stacks), ``"compiled matrix
+    product"``, ``"numpy quaternion product"`` (:func:`rotations.quaternion_multiply`, which
+    checks its input and evaluates the formula column by column) and ``"compiled quaternion
+    product"``.
+
+    Returns
+    -------
+    SideBySide
+    """
+    from .. import quaternion_multiply
+    from . import kernels as K
+
+    K.warm_up()
+    d = _compiled_inputs(n, seed)
+    p, q, A, B = d["p"], d["q"], d["A"], d["B"]
+    o4, o9 = np.empty((n, 4)), np.empty((n, 3, 3))
+    cands = {
+        "numpy matmul": lambda: np.matmul(A, B, out=o9),
+        "compiled matrix product": lambda: K.matrix_multiply(A, B, o9),
+        "numpy quaternion product": lambda: quaternion_multiply(p, q),
+        "compiled quaternion product": lambda: K.quaternion_multiply(p, q, o4),
+    }
+    with single_threaded_blas():
+        return time_side_by_side(cands, n=n, repeats=repeats, min_time=min_time)
+
+
+def prediction_rows(results: Mapping[str, SideBySide], renorm_every: int = 100) -> list[dict]:
+    """Each compiled measurement beside what arithmetic and memory traffic predict.
+
+    For each candidate that is not its job's reference (:data:`COMPILED_GROUPS`), the measured
+    time ratio to the reference (fast times with their bootstrap interval,
+    :meth:`SideBySide.ratio_interval`), the ratio of the arithmetic operations the two kernels
+    compute (:func:`rotations.comparison.counts.kernel_counts`) and of the float64 words they
+    read and write (:data:`rotations.comparison.kernels.KERNELS`), which of the two predictions
+    the measurement is closer to (in log ratio) and the factor by which it misses it.
+
+    Parameters
+    ----------
+    results : mapping
+        As returned by :func:`measure_compiled`.
+    renorm_every : int
+        The integration step's renormalisation cadence (for its amortised count).
+
+    Returns
+    -------
+    list of dict
+        Keys ``job``, ``candidate``, ``reference``, ``ns`` (fast time per element),
+        ``ratio``, ``low``, ``high``, ``arithmetic``, ``memory``, ``trig`` (whether either kernel
+        calls trigonometric functions or an SVD, which the arithmetic count leaves out),
+        ``closer`` (``"arithmetic"``, ``"memory"`` or ``"neither"`` when no count exists) and
+        ``off`` (measured over the closer prediction).
+    """
+    from .counts import kernel_counts
+    from .kernels import KERNELS
+
+    counts = kernel_counts(renorm_every)
+    rows = []
+    for job, res in results.items():
+        ref = COMPILED_GROUPS[job]
+        for cand in res.seconds:
+            if cand == ref:
+                continue
+            ratio, low, high = res.ratio_interval(cand, ref)
+            a, b = (job, cand), (job, ref)
+            arith = counts[a]["arithmetic"] / counts[b]["arithmetic"] if a in counts else None
+            memory = KERNELS[a].words / KERNELS[b].words if KERNELS[b].words else None
+            trig = a not in counts or counts[a]["trig"] > 0 or counts[b]["trig"] > 0
+            preds = {k: v for k, v in (("arithmetic", arith), ("memory", memory)) if v}
+            if preds:
+                closer = min(preds, key=lambda k: abs(np.log(ratio / preds[k])))
+                off = ratio / preds[closer]
+            else:
+                closer, off = "neither", float("nan")
+            rows.append({
+                "job": job, "candidate": cand, "reference": ref,
+                "ns": res.fast(cand) * 1e9 / res.n, "ratio": ratio, "low": low, "high": high,
+                "arithmetic": arith, "memory": memory, "trig": trig, "closer": closer, "off": off,
+            })  # fmt: skip
+    return rows

@@ -1,34 +1,58 @@
 """The verdict table, built from measurements and counts by stated rules.
 
 Nothing in the table is typed: each row applies a rule (written in the row) to numbers that the
-comparison functions measured or counted. Timing differences count only beyond a robustness
-threshold (default 1.5x); below it the row is a tie. :func:`collect_measurements` runs the
-measurements (in a full or a light configuration); :func:`build_verdict` applies the rules.
+comparison measured or counted, or to a structural fact stated here with its reason. A timing
+decides a row only through an *interval*: the 95 % bootstrap interval (over the interleaved
+repeats, resampled in pairs) of the ratio of the two candidates' fast times, the 20th percentile
+of each one's samples (load only ever adds time, so a low quantile is what the candidate costs
+when undisturbed; :meth:`SideBySide.ratio_interval`). A representation wins only when the whole
+interval lies beyond the threshold (default :data:`THRESHOLD`); when the interval straddles the
+threshold, or lies below it, the row is a tie. All timings are of the compiled kernels of :mod:`.kernels`, written with the same care for
+every representation.
+
+Adding a row
+------------
+A row is a :class:`Task`: a name, a ``measure(ctx)`` function returning the numbers the row needs
+(a mapping; :class:`Context` gives the configuration, the seed and a per-run cache so that rows
+can share one expensive measurement), and a ``decide(measured, threshold)`` function returning a
+:class:`VerdictRow`. Timing rows should decide with :func:`timing_row`, so that every row obeys
+the same interval rule. A module elsewhere (the kinematics or estimation comparison, say) defines
+its two functions and the lead appends ``Task("...", measure, decide)`` to :data:`TASKS`;
+:func:`collect_measurements` and :func:`build_verdict` take any sequence of tasks.
 """
 
 from __future__ import annotations
 
 import warnings
-from collections.abc import Mapping
-from dataclasses import dataclass
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
 
-import numpy as np
+from .timing import SideBySide
 
 __all__ = [
     "FULL",
     "LIGHT",
     "NAMED_AXIS_ANGLES",
+    "SINGULAR_SETS",
+    "TASKS",
     "THRESHOLD",
     "Config",
+    "Context",
+    "Task",
     "VerdictRow",
     "build_verdict",
     "collect_measurements",
-    "measurements_from",
-    "pick",
+    "decide_interval",
+    "timing_row",
+    "winners",
 ]
 
-#: Timing (and error) ratios below this are treated as ties.
-THRESHOLD = 1.5
+#: A timing ratio decides a row only when its whole interval lies beyond this factor.
+THRESHOLD = 2.0
+
+#: Confidence level of the bootstrap interval that decides a timing row.
+LEVEL = 0.95
 
 #: Whether every number of a representation is an angle about a named axis (a fact of the
 #: representation, not a measurement): what a person reads off an instrument or types in a field.
@@ -40,11 +64,24 @@ NAMED_AXIS_ANGLES = {
     "rotation vector": False,
 }
 
-_INTERP_REP = {
-    "Euler-angle lerp": "Euler angles",
-    "matrix lerp + SVD": "matrix",
-    "nlerp": "quaternion",
+#: The singular set of each representation, a structural fact (None: it has none). No
+#: three-parameter description of the rotations is both global and non-singular (Stuelpnagel
+#: 1964), so every three-number representation has one; the chapters measure each.
+SINGULAR_SETS = {
+    "matrix": None,
+    "quaternion": None,
+    "Euler angles": "gimbal lock (middle angle at ±π/2 for ZYX): the angle map loses rank",
+    "axis-angle": "the identity (angle 0), where the axis is undefined",
+    "rotation vector": (
+        "the half turn |r| = π, where the principal ball jumps from πu to −πu; past it, the "
+        "exponential map's differential is singular at |r| = 2π"
+    ),
+}
+
+_SHORT = {
+    "quaternion (divide by norm)": "quaternion",
     "slerp": "quaternion",
+    "matrix geodesic": "matrix",
 }
 
 
@@ -54,20 +91,17 @@ class Config:
 
     Attributes
     ----------
-    n_large : int or None
-        Batch size of the large-N timings (None: the largest that fits ``timing_budget``).
-    n_medium : int
-        Batch size of the renormalisation and conversion timings.
+    n_large : int
+        Batch size of the compiled timings (the jobs bound by trigonometric calls use a tenth,
+        the SVD a hundredth: :data:`rotations.comparison.timing.SMALLER`).
     repeats : int
         Interleaved repeats of each timing.
     min_time : float
         Seconds each timed sample lasts at least (short calls are repeated within a sample).
-    timing_budget : float
-        Seconds allowed for the large-N timings when ``n_large`` is None.
-    drift_steps : int or None
-        Steps of the drift chains (None: the most, up to a million, that fit ``drift_budget``).
-    drift_budget : float
-        Seconds allowed for the drift run when ``drift_steps`` is None.
+    renorm_every : int
+        Renormalisation cadence of the integration step and the drift chains.
+    drift_steps : int
+        Steps of the drift chains.
     interp_pairs : int
         Random pairs of the interpolation comparison.
     group_samples : int
@@ -76,64 +110,26 @@ class Config:
         Rotations in the storage arrays.
     """
 
-    n_large: int | None = None
-    n_medium: int = 5 * 10**4
-    repeats: int = 7
-    min_time: float = 5e-3
-    timing_budget: float = 5.0
-    drift_steps: int | None = None
-    drift_budget: float = 6.0
+    n_large: int = 10**6
+    repeats: int = 31
+    min_time: float = 1e-3
+    renorm_every: int = 100
+    drift_steps: int = 10**5
     interp_pairs: int = 200
     group_samples: int = 4000
     storage_n: int = 10**6
 
 
 #: The comparison chapter's configuration.
-FULL = Config(n_large=10**6, drift_steps=5 * 10**5)
+FULL = Config(repeats=15, drift_steps=5 * 10**4)
 #: A lighter configuration (the verdict chapter's): smaller batches, fewer drift steps.
 LIGHT = Config(
     n_large=2 * 10**5,
-    n_medium=2 * 10**4,
-    repeats=7,
-    drift_steps=10**5,
+    drift_steps=2 * 10**4,
     interp_pairs=100,
     group_samples=2000,
     storage_n=10**4,
 )
-
-
-def pick(
-    scores: Mapping[str, float], threshold: float = THRESHOLD, lower_is_better: bool = True
-) -> tuple[str | None, str, float]:
-    """The best of ``scores`` if it beats the runner-up by more than ``threshold``.
-
-    Parameters
-    ----------
-    scores : mapping of str to float
-        At least one candidate.
-    threshold : float
-        Required ratio runner-up / best (or best / runner-up when higher is better).
-    lower_is_better : bool
-        Direction of the scores.
-
-    Returns
-    -------
-    tuple
-        ``(winner or None for a tie, best name, margin)``, where ``margin`` is the ratio of the
-        runner-up's score to the best one's (infinite with a single candidate or a zero score).
-    """
-    if not scores:
-        raise ValueError("scores: need at least one candidate")
-    ranked = sorted(scores, key=lambda k: scores[k], reverse=not lower_is_better)
-    best = ranked[0]
-    if len(ranked) == 1:
-        return best, best, float("inf")
-    a, b = scores[best], scores[ranked[1]]
-    if lower_is_better:
-        margin = float("inf") if a == 0 else b / a
-    else:
-        margin = float("inf") if b == 0 else a / b
-    return (best if margin > threshold else None), best, float(margin)
 
 
 @dataclass(frozen=True)
@@ -157,255 +153,364 @@ class VerdictRow:
     rule: str
 
 
+@dataclass
+class Context:
+    """What a task's ``measure`` function gets: the run's configuration, seed and a cache.
+
+    Attributes
+    ----------
+    config : Config
+    seed : int
+    cache : dict
+        Shared between the tasks of one :func:`collect_measurements` call; use :meth:`once`.
+    """
+
+    config: Config
+    seed: int = 0
+    cache: dict = field(default_factory=dict)
+
+    def once(self, key: str, compute: Callable[[], Any]) -> Any:
+        """``compute()`` the first time ``key`` is asked for in this run, the stored value after."""
+        if key not in self.cache:
+            self.cache[key] = compute()
+        return self.cache[key]
+
+    def compiled(self) -> dict[str, SideBySide]:
+        """The compiled timings of every job (:func:`~.timing.measure_compiled`), run once."""
+        from .timing import measure_compiled
+
+        c = self.config
+        return self.once(
+            "compiled",
+            lambda: measure_compiled(
+                c.n_large, repeats=c.repeats, seed=self.seed, min_time=c.min_time,
+                renorm_every=c.renorm_every,
+            ),
+        )  # fmt: skip
+
+
+@dataclass(frozen=True)
+class Task:
+    """One row of the verdict: how to measure it and how to decide it.
+
+    Attributes
+    ----------
+    name : str
+        The task (the row's first column).
+    measure : callable
+        ``measure(ctx: Context) -> Mapping``: the numbers the row needs.
+    decide : callable
+        ``decide(measured: Mapping, threshold: float) -> VerdictRow``.
+    """
+
+    name: str
+    measure: Callable[[Context], Mapping]
+    decide: Callable[[Mapping, float], VerdictRow]
+
+
 def _g(x: float) -> str:
     return f"{x:.3g}"
 
 
-def _tie(best: str, scores: Mapping[str, float]) -> str:
-    ranked = sorted(scores, key=lambda k: scores[k])
-    return f"tie: {ranked[0]} / {ranked[1]}" if ranked[0] == best else f"tie: {best}"
+def decide_interval(low: float, high: float, threshold: float) -> str:
+    """``"win"`` when ``[low, high]`` (a slower/faster ratio) lies wholly above ``threshold``,
+    ``"tie"`` otherwise (it straddles the threshold or lies below it)."""
+    if not low <= high:
+        raise ValueError(f"interval: expected low <= high, got [{low}, {high}]")
+    return "win" if low > threshold else "tie"
 
 
-def _store(m: Mapping, t: float) -> VerdictRow:
-    decode = m["decode_ns"]
-    nontrivial = {k: v for k, v in decode.items() if k != "matrix" and not m["singular"][k]}
-    cheapest = min(nontrivial.values())
-    usable = [
-        k
-        for k in m["numbers"]
-        if not m["singular"][k] and (k == "matrix" or decode[k] <= t * cheapest)
-    ]
-    # Numbers per rotation are exact counts, not noisy timings: strictly fewer wins.
-    winner, best, _ = pick({k: m["numbers"][k] for k in usable}, 1.0)
-    excluded_slow = [
-        k for k in m["numbers"] if not m["singular"][k] and k != "matrix" and k not in usable
-    ]
-    singular = [k for k in m["numbers"] if m["singular"][k]]
-    parts = [
-        f"{best}: {m['numbers'][best]} numbers per rotation"
-        + (f" against {m['numbers']['matrix']} for a matrix" if best != "matrix" else "")
-    ]
-    for k in excluded_slow:
-        parts.append(
-            f"the {k} ({m['numbers'][k]} numbers) takes {_g(decode[k] / cheapest)}x longer to "
-            f"turn into a matrix than the {min(nontrivial, key=nontrivial.get)}"
-        )
-    if singular:
-        parts.append(f"{' and '.join(singular)} have singular sets")
-    return VerdictRow(
-        "store",
-        winner or _tie(best, {k: m["numbers"][k] for k in usable}),
-        "; ".join(parts),
-        f"fewest numbers among the representations with no singular set whose decoding into a "
-        f"matrix costs at most {t}x the cheapest such decoding",
-    )
-
-
-def _compose(m: Mapping, t: float) -> VerdictRow:
-    ns = m["compose_ns"]
-    winner, best, margin = pick(ns, t)
-    counts = m["compose_counts"]
-    ranked = sorted(ns, key=ns.get)
-    runner = ranked[1]
-    reason = (
-        f"measured {runner}/{best} time ratio {_g(margin)} at N = {m['n_large']:,}"
-        f" (quaternion product {counts['quaternion']} arithmetic operations, matrix product "
-        f"{counts['matrix']})"
-    )
-    if "Euler angles" in ns and best != "Euler angles":
-        reason += f"; Euler angles (through matrices) {_g(ns['Euler angles'] / ns[best])}x slower"
-    return VerdictRow(
-        "compose",
-        winner or _tie(best, ns),
-        reason,
-        f"fastest measured composition at large N, if faster than the runner-up by more than {t}x",
-    )
-
-
-def _rotate_many(m: Mapping, t: float) -> VerdictRow:
-    ns = m["rotate_many_ns"]
-    scores = {"matrix": ns["matrix"], "quaternion": ns["quaternion, per point"]}
-    winner, best, margin = pick(scores, t)
-    other = "quaternion" if best == "matrix" else "matrix"
-    return VerdictRow(
-        "rotate many points",
-        winner or _tie(best, scores),
-        f"with the matrix formed once, the measured per-point cost ratio {other}/{best} was "
-        f"{_g(margin)} at N = {m['n_large']:,} points",
-        f"cheaper per point once a single rotation is applied to N points, by more than {t}x",
-    )
-
-
-def _interpolate(m: Mapping, t: float) -> VerdictRow:
-    var, exc = m["interp_variation"], m["interp_excess"]
-    geodesic = {k: v for k, v in var.items() if exc[k] < 1e-9}
-    winner, best, _ = pick(geodesic, t)
-    off = [k for k in var if k not in geodesic]
-    reason = f"{best}: median angular-speed variation {_g(var[best])}" + "".join(
-        f", {k} {_g(var[k])}" for k in sorted(geodesic, key=geodesic.get)[1:]
-    )
-    if off:
-        reason += "; " + ", ".join(
-            f"{k} leaves the shortest path (up to {_g(100 * exc[k])}% longer)" for k in off
-        )
-    rep = _INTERP_REP.get(winner, winner) if winner else None
-    return VerdictRow(
-        "interpolate",
-        f"{rep} ({winner})" if winner else _tie(best, geodesic),
-        reason,
-        f"smallest angular-speed variation among the methods that follow the shortest path, by "
-        f"more than {t}x",
-    )
-
-
-def _integrate(m: Mapping, t: float) -> VerdictRow:
-    ns, err = m["integration_ns"], m["integration_angle_error"]
-    winner, best, margin = pick(ns, t)
-    other = "matrix" if best == "quaternion" else "quaternion"
-    worse_error = err[best] > t * err[other]
-    reason = (
-        f"one step (compose, then renormalise) costs {_g(margin)}x more as a {other}; after "
-        f"{m['drift_steps']:,} renormalised float64 steps the angle errors were "
-        f"{_g(err['quaternion'])} (quaternion) and {_g(err['matrix'])} (matrix) rad"
-    )
-    if worse_error:
-        winner = None
-    return VerdictRow(
-        "integrate angular velocity",
-        winner or _tie(best, ns),
-        reason,
-        f"cheaper step by more than {t}x, unless its accumulated angle error is more than {t}x "
-        f"the other's",
-    )
-
-
-def _person(m: Mapping, task: str, t: float) -> VerdictRow:
-    named = [k for k, v in NAMED_AXIS_ANGLES.items() if v and k in m["numbers"]]
-    winner = named[0] if len(named) == 1 else None
-    frac = m["ill_fraction"]
-    if task == "show to a person":
-        reason = (
-            f"{m['numbers'][winner]} numbers, each a turn about a named axis (heading, pitch, "
-            f"bank); reading them off is ill-conditioned (condition number above "
-            f"{m['ill_threshold']:g}) for {_g(100 * frac[winner])}% of random attitudes"
-        )
-        rule = "the only representation whose numbers are angles about named axes"
-    else:
-        reason = (
-            f"a person types {m['numbers'][winner]} angles; converting them costs "
-            f"{_g(m['accept_us'])} µs per call and is defined for every input (the singularity "
-            f"is in reading angles off, not in turning them into a rotation)"
-        )
-        rule = "angles about named axes, converted once into the stored representation"
-    return VerdictRow(task, winner or "tie: " + " / ".join(named), reason, rule)
-
-
-def build_verdict(m: Mapping, threshold: float = THRESHOLD) -> list[VerdictRow]:
-    """Apply the rules to measurements.
+def timing_row(
+    task: str,
+    result: SideBySide,
+    candidates: Mapping[str, str],
+    threshold: float,
+    rule: str,
+    note: str = "",
+) -> VerdictRow:
+    """Decide a row from compiled timings by the interval rule.
 
     Parameters
     ----------
-    m : mapping
-        As returned by :func:`measurements_from` (keys ``numbers``, ``singular``, ``decode_ns``,
-        ``compose_ns``, ``compose_counts``, ``rotate_many_ns``, ``interp_variation``,
-        ``interp_excess``, ``integration_ns``, ``integration_angle_error``, ``ill_fraction``,
-        ``ill_threshold``, ``accept_us``, ``n_large``, ``drift_steps``).
+    task : str
+        The row's task.
+    result : SideBySide
+        Timings of the candidates, side by side.
+    candidates : mapping
+        Representation to the name of its candidate in ``result`` (at least two).
     threshold : float
-        Robustness threshold of the ratios.
+        The factor the interval must clear.
+    rule : str
+        The rule as the table states it (the threshold is appended).
+    note : str
+        Appended to the reason.
 
     Returns
     -------
-    list of VerdictRow
-        Tasks: store, compose, rotate many points, interpolate, integrate angular velocity, show
-        to a person, accept from a person.
+    VerdictRow
+        The fastest representation (by fast time) when the interval of the runner-up's time
+        over its time lies wholly above ``threshold``; otherwise ``"tie: A / B"``, the two named
+        in the order of ``candidates`` (so that a tie reads the same whichever was faster).
     """
-    t = threshold
-    return [
-        _store(m, t),
-        _compose(m, t),
-        _rotate_many(m, t),
-        _interpolate(m, t),
-        _integrate(m, t),
-        _person(m, "show to a person", t),
-        _person(m, "accept from a person", t),
-    ]
+    if len(candidates) < 2:
+        raise ValueError(f"candidates: need at least two representations, got {list(candidates)}")
+    ranked = sorted(candidates, key=lambda r: result.fast(candidates[r]))
+    best, runner = ranked[0], ranked[1]
+    med, low, high = result.ratio_interval(candidates[runner], candidates[best], LEVEL)
+    won = decide_interval(low, high, threshold) == "win"
+    reason = (
+        f"{runner} ({candidates[runner]}) / {best} ({candidates[best]}) time ratio "
+        f"{_g(med)} (fastest fifth of {result.repeats} interleaved repeats; {100 * LEVEL:.0f}% "
+        f"bootstrap interval [{_g(low)}, {_g(high)}]) at N = {result.n:,}"
+    ) + (f"; {note}" if note else "")
+    pair = [r for r in candidates if r in (best, runner)]  # in the caller's order, not by time
+    return VerdictRow(
+        task,
+        best if won else "tie: " + " / ".join(pair),
+        reason,
+        f"{rule}: the faster wins if the interval of the ratio lies wholly above {threshold:g}x",
+    )
 
 
-def measurements_from(
-    storage: list[dict],
-    timings_large: Mapping,
-    timings_medium: Mapping,
-    timings_one: Mapping,
-    sweeps: list,
-    group: Mapping,
-    interp,
-    drift,
-    ill_threshold: float = 10.0,
-    singular_amplification: float = 1e3,
-) -> dict:
-    """Gather the numbers the rules use from the comparison's results.
+# --- the rows ---------------------------------------------------------------------------------
 
-    Parameters
-    ----------
-    storage : list of dict
-        :func:`rotations.comparison.storage.storage_table`.
-    timings_large : mapping
-        :func:`~rotations.comparison.timing.measure_operations` at large N with the groups
-        ``compose``, ``rotate many points``.
-    timings_medium : mapping
-        The same at a medium N with ``integration step`` and ``to matrix``.
-    timings_one : mapping
-        The same at N = 1 with ``to matrix``.
-    sweeps : list of Sweep
-        :func:`rotations.comparison.singularities.trouble_sweeps`.
-    group : mapping
-        :func:`rotations.comparison.singularities.group_sweep`.
-    interp : InterpolationQuality
-    drift : DriftResult
-    ill_threshold : float
-        The condition-number threshold ``group`` was computed with.
-    singular_amplification : float
-        A sweep whose amplification exceeds this has found a singular set.
 
-    Returns
-    -------
-    dict
-        The input of :func:`build_verdict`.
-    """
-    from .counts import arithmetic, count_row
+def _measure_store(ctx: Context) -> dict:
+    from .counts import decode_counts
+    from .storage import storage_table
 
-    singular = {r["representation"]: False for r in storage}
-    for s in sweeps:
-        if np.max(s.amplification) > singular_amplification:
-            singular[s.name] = True
-    ns = lambda res: {k: res.ns_per_element(k) for k in res.seconds}  # noqa: E731
-    decode = ns(timings_medium["to matrix"]) | {"matrix": 0.0}
+    store = storage_table(ctx.config.storage_n, seed=ctx.seed)
     return {
-        "numbers": {r["representation"]: r["numbers"] for r in storage},
-        "singular": singular,
-        "decode_ns": decode,
-        "compose_ns": ns(timings_large["compose"]),
-        "compose_counts": {
-            "quaternion": arithmetic(count_row("compose two rotations", "quaternion product")),
-            "matrix": arithmetic(count_row("compose two rotations", "3x3 matrix product")),
-        },
-        "rotate_many_ns": ns(timings_large["rotate many points"]),
-        "interp_variation": {k: interp.median_variation(k) for k in interp.variation},
-        "interp_excess": {k: float(np.max(v)) for k, v in interp.excess.items()},
-        "integration_ns": ns(timings_medium["integration step"]),
-        "integration_angle_error": {
-            k: drift.angle_errors[(k, "float64", True)] for k in ("quaternion", "matrix")
-        },
-        "ill_fraction": {k: v["fraction"] for k, v in group.items()},
-        "ill_threshold": ill_threshold,
-        "accept_us": timings_one["to matrix"].seconds["Euler angles"] * 1e6,
-        "n_large": timings_large["compose"].n,
-        "drift_steps": drift.n_steps,
+        "numbers": {r["representation"]: r["numbers"] for r in store},
+        "decode": decode_counts(),
+        "singular": {k: v is not None for k, v in SINGULAR_SETS.items()},
     }
 
 
-def collect_measurements(config: Config = LIGHT, seed: int = 0) -> dict:
-    """Run every measurement the verdict needs, in one configuration, and gather them.
+def _decide_store(m: Mapping, t: float) -> VerdictRow:
+    numbers, decode, singular = m["numbers"], m["decode"], m["singular"]
+    regular = [k for k in numbers if not singular[k]]
+    fewest = min(numbers[k] for k in regular)
+    best = [k for k in regular if numbers[k] == fewest]
+    winner = best[0] if len(best) == 1 else "tie: " + " / ".join(best)
+    parts = [
+        f"{k}: {numbers[k]} numbers, decoding into a matrix {decode[k]['arithmetic']} "
+        f"operations and {decode[k]['trig']} trigonometric calls"
+        for k in sorted(regular, key=numbers.get)
+    ]
+    parts.append(
+        "singular sets in "
+        + ", ".join(f"{k} ({numbers[k]} numbers)" for k in numbers if singular[k])
+    )
+    return VerdictRow(
+        "store",
+        winner,
+        "; ".join(parts),
+        "fewest numbers among the representations with no singular set (decoding cost from "
+        "operation counts reported, not timed)",
+    )
+
+
+def _measure_compiled_job(job: str) -> Callable[[Context], dict]:
+    def measure(ctx: Context) -> dict:
+        return {"result": ctx.compiled()[job]}
+
+    return measure
+
+
+def _decide_compose(m: Mapping, t: float) -> VerdictRow:
+    res, euler = m["result"], m["euler"]
+    e_best = min(
+        ("Euler angles, through matrices", "Euler angles, through quaternions"),
+        key=euler.fast,
+    )
+    note = (
+        f"Euler angles, composed the cheaper way ({e_best.split(', ')[1]}), "
+        f"{_g(euler.fast(e_best) / euler.fast('matrix'))}x the matrix product"
+    )
+    return timing_row(
+        "compose",
+        res,
+        {"quaternion": "quaternion", "matrix": "matrix"},
+        t,
+        "fastest compiled composition of two batches of rotations",
+        note,
+    )
+
+
+def _measure_compose(ctx: Context) -> dict:
+    c = ctx.compiled()
+    return {"result": c["compose"], "euler": c["compose Euler angles"]}
+
+
+def _decide_rotate_many(m: Mapping, t: float) -> VerdictRow:
+    res = m["result"]
+    per_point = res.fast("quaternion, per point") / res.fast("matrix")
+    return timing_row(
+        "rotate many points",
+        res,
+        {"matrix": "matrix", "quaternion": "quaternion, convert once"},
+        t,
+        "one rotation applied to N points, each representation its cheapest way",
+        f"the per-point quaternion formula {_g(per_point)}x the matrix",
+    )
+
+
+def _decide_rotate_each(m: Mapping, t: float) -> VerdictRow:
+    res = m["result"]
+    best_q = min(("quaternion, per point", "quaternion, convert each"), key=res.fast)
+    return timing_row(
+        "rotate one vector by each of many rotations",
+        res,
+        {"matrix": "matrix", "quaternion": best_q},
+        t,
+        "N rotations, one vector each, each representation its cheapest way",
+    )
+
+
+def _decide_renormalise(m: Mapping, t: float) -> VerdictRow:
+    res, moved = m["result"], m["moved"]
+    best_m = min(("matrix (Gram-Schmidt)", "matrix (Björck step)"), key=res.fast)
+    note = "angle to the nearest rotation left by each: " + ", ".join(
+        f"{k} {_g(v)} rad" for k, v in moved.items()
+    )
+    return timing_row(
+        "renormalise",
+        res,
+        {"quaternion": "quaternion (divide by norm)", "matrix": best_m},
+        t,
+        "cheapest compiled repair of a slightly perturbed rotation (the SVD is timed apart)",
+        note,
+    )
+
+
+def _measure_renormalise(ctx: Context) -> dict:
+    from .drift import renormalisation_errors
+
+    left = ctx.once("renorm", lambda: renormalisation_errors(2000, seed=ctx.seed))
+    moved = {k: v["moved"] for k, v in left.items()}
+    return {"result": ctx.compiled()["renormalise"], "moved": moved}
+
+
+def _decide_interpolate(m: Mapping, t: float) -> VerdictRow:
+    res, var, exc = m["result"], m["variation"], m["excess"]
+    exact = [k for k in res.seconds if var[k] < 1e-9 and exc[k] < 1e-9]
+    inexact = [k for k in res.seconds if k not in exact]
+    note = "; ".join(f"{k}: speed varies by {_g(var[k])} of its mean" for k in inexact)
+    if len(exact) < 2:
+        k = exact[0]
+        return VerdictRow(
+            "interpolate",
+            _SHORT.get(k, k),
+            f"{k} is the only exact geodesic interpolant measured; " + note,
+            "the cheapest exact geodesic (constant-speed, shortest-path) interpolant",
+        )
+    row = timing_row(
+        "interpolate",
+        res,
+        {_SHORT.get(k, k): k for k in exact},
+        t,
+        "the cheapest exact geodesic (constant speed on the shortest path) interpolant",
+        note,
+    )
+    return row
+
+
+def _measure_interpolate(ctx: Context) -> dict:
+    from .interpolation_quality import geodesic_quality
+
+    q = ctx.once("geodesic", lambda: geodesic_quality(ctx.config.interp_pairs, seed=ctx.seed))
+    return {"result": ctx.compiled()["interpolate"], "variation": q["variation"],
+            "excess": q["excess"]}  # fmt: skip
+
+
+def _decide_integrate(m: Mapping, t: float) -> VerdictRow:
+    res, err, every = m["result"], m["angle_error"], m["renorm_every"]
+    note = (
+        f"renormalised every {every} steps; after {m['steps']:,} float64 steps the angle errors "
+        f"were {_g(err['quaternion'])} (quaternion) and {_g(err['matrix'])} (matrix) rad"
+    )
+    row = timing_row(
+        "integrate angular velocity",
+        res,
+        {"quaternion": "quaternion", "matrix": "matrix"},
+        t,
+        "cheaper compiled step (increment formed from ω in both, renormalisation amortised), "
+        "unless its accumulated angle error is more than the threshold times the other's",
+        note,
+    )
+    if not row.winner.startswith("tie"):
+        other = "matrix" if row.winner == "quaternion" else "quaternion"
+        if err[row.winner] > t * err[other]:
+            return VerdictRow(row.task, "tie: quaternion / matrix", row.reason, row.rule)
+    return row
+
+
+def _measure_integrate(ctx: Context) -> dict:
+    from .drift import drift_experiment
+
+    c = ctx.config
+    d = ctx.once("drift", lambda: drift_experiment(c.drift_steps, renorm_every=c.renorm_every,
+                                                   seed=ctx.seed))  # fmt: skip
+    return {
+        "result": ctx.compiled()["integration step"],
+        "angle_error": {k: d.angle_errors[(k, "float64", True)] for k in ("quaternion", "matrix")},
+        "renorm_every": d.renorm_every,
+        "steps": d.n_steps,
+    }
+
+
+def _measure_person(ctx: Context) -> dict:
+    from .singularities import group_sweep
+
+    group = ctx.once("group", lambda: group_sweep(ctx.config.group_samples, seed=ctx.seed))
+    return {"ill_fraction": group["Euler angles"]["fraction"], "ill_threshold": 10.0}
+
+
+def _decide_person(task: str) -> Callable[[Mapping, float], VerdictRow]:
+    def decide(m: Mapping, t: float) -> VerdictRow:
+        named = [k for k, v in NAMED_AXIS_ANGLES.items() if v]
+        winner = named[0] if len(named) == 1 else "tie: " + " / ".join(named)
+        if task == "show to a person":
+            reason = (
+                f"3 numbers, each a turn about a named axis (heading, pitch, bank); reading them "
+                f"off is ill-conditioned (condition number above {m['ill_threshold']:g}) for "
+                f"{_g(100 * m['ill_fraction'])}% of random attitudes"
+            )
+            rule = "the only representation whose numbers are angles about named axes"
+        else:
+            reason = (
+                "a person types 3 angles; turning them into a rotation is defined for every "
+                "input (the singularity is in reading angles off, not in forming a rotation)"
+            )
+            rule = "angles about named axes, converted once into the stored representation"
+        return VerdictRow(task, winner, reason, rule)
+
+    return decide
+
+
+#: The rows of the verdict table, in order.
+TASKS: tuple[Task, ...] = (
+    Task("store", _measure_store, _decide_store),
+    Task("compose", _measure_compose, _decide_compose),
+    Task("rotate many points", _measure_compiled_job("rotate many points"), _decide_rotate_many),
+    Task(
+        "rotate one vector by each of many rotations",
+        _measure_compiled_job("rotate one vector each"),
+        _decide_rotate_each,
+    ),
+    Task("renormalise", _measure_renormalise, _decide_renormalise),
+    Task("interpolate", _measure_interpolate, _decide_interpolate),
+    Task("integrate angular velocity", _measure_integrate, _decide_integrate),
+    Task("show to a person", _measure_person, _decide_person("show to a person")),
+    Task("accept from a person", _measure_person, _decide_person("accept from a person")),
+)
+
+
+def collect_measurements(
+    config: Config = LIGHT, seed: int = 0, tasks: Sequence[Task] = TASKS
+) -> dict:
+    """Run every task's measurement in one configuration.
 
     Parameters
     ----------
@@ -413,41 +518,44 @@ def collect_measurements(config: Config = LIGHT, seed: int = 0) -> dict:
         Sizes (:data:`FULL` or :data:`LIGHT`).
     seed : int
         Seed of every input.
+    tasks : sequence of Task
+        The rows (default :data:`TASKS`).
 
     Returns
     -------
     dict
-        :func:`measurements_from` of the results, plus the raw results under ``"raw"``.
+        Task name to its measurements; the shared results under ``"raw"`` (the
+        :class:`Context` cache: ``"compiled"``, ``"drift"``, ``"geodesic"``, ``"group"``, ...).
     """
-    from .drift import choose_steps, drift_experiment
-    from .interpolation_quality import interpolation_quality
-    from .singularities import group_sweep, trouble_sweeps
-    from .storage import storage_table
-    from .timing import choose_n, measure_operations
-
-    large_groups = ("compose", "rotate many points")
-    n_large = config.n_large or choose_n(config.timing_budget, large_groups, repeats=config.repeats)
+    ctx = Context(config, seed)
     with warnings.catch_warnings():
         warnings.simplefilter("error")
-        storage = storage_table(config.storage_n, seed=seed)
-        kw = {"repeats": config.repeats, "seed": seed, "min_time": config.min_time}
-        one = measure_operations(1, ("to matrix",), **kw)
-        large = measure_operations(n_large, large_groups, **kw)
-        medium = measure_operations(config.n_medium, ("integration step", "to matrix"), **kw)
-        steps = config.drift_steps or choose_steps(config.drift_budget)
-        drift = drift_experiment(steps, seed=seed)
-        interp = interpolation_quality(config.interp_pairs, seed=seed)
-        sweeps = trouble_sweeps(seed=seed)
-        group = group_sweep(config.group_samples, seed=seed)
-    m = measurements_from(storage, large, medium, one, sweeps, group, interp, drift)
-    m["raw"] = {
-        "storage": storage,
-        "one": one,
-        "large": large,
-        "medium": medium,
-        "drift": drift,
-        "interp": interp,
-        "sweeps": sweeps,
-        "group": group,
-    }
-    return m
+        out: dict = {task.name: task.measure(ctx) for task in tasks}
+    out["raw"] = ctx.cache
+    return out
+
+
+def build_verdict(
+    m: Mapping, threshold: float = THRESHOLD, tasks: Sequence[Task] = TASKS
+) -> list[VerdictRow]:
+    """Apply each task's rule to its measurements.
+
+    Parameters
+    ----------
+    m : mapping
+        As returned by :func:`collect_measurements`.
+    threshold : float
+        The factor a timing interval must clear.
+    tasks : sequence of Task
+
+    Returns
+    -------
+    list of VerdictRow
+        One per task, in order.
+    """
+    return [task.decide(m[task.name], threshold) for task in tasks]
+
+
+def winners(rows: Sequence[VerdictRow]) -> dict[str, str]:
+    """Task to winner, for comparing two tables."""
+    return {r.task: r.winner for r in rows}

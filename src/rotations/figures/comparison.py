@@ -154,3 +154,40 @@ def singularity_figure(sweeps: Sequence):
     ax.grid(True, which="major", alpha=0.3)
     ax.legend(fontsize=7)
     return fig
+
+
+def compiled_figure(rows: Sequence[Mapping]):
+    """Measured time ratios of the compiled candidates, with their intervals and predictions.
+
+    Parameters
+    ----------
+    rows : sequence of mapping
+        :func:`rotations.comparison.timing.prediction_rows`.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    fig = new_figure(7.6, 0.36 * len(rows) + 1.3)
+    ax = fig.add_subplot()
+    y = np.arange(len(rows))
+    ratio = np.array([r["ratio"] for r in rows])
+    err = np.array([[r["ratio"] - r["low"] for r in rows], [r["high"] - r["ratio"] for r in rows]])
+    colors = ["#4c72b0" if "quaternion" in r["candidate"] or r["candidate"] in ("slerp", "nlerp")
+              else "#c44e52" for r in rows]  # fmt: skip
+    ax.barh(y, ratio, color=colors, alpha=0.8)
+    ax.errorbar(ratio, y, xerr=np.maximum(err, 0), fmt="none", ecolor="0.2", lw=1, capsize=2)
+    for yi, r in zip(y, rows, strict=True):
+        if r["arithmetic"]:
+            ax.plot([r["arithmetic"]] * 2, [yi - 0.4, yi + 0.4], color="k", lw=2)
+        if r["memory"]:
+            ax.plot([r["memory"]] * 2, [yi - 0.4, yi + 0.4], color="#dd8452", lw=2, ls="--")
+    ax.axvline(1.0, color="0.3", lw=1)
+    ax.set_xscale("log")
+    ax.set_yticks(y, [f"{r['job']}: {r['candidate']} / {r['reference']}" for r in rows], fontsize=7)
+    ax.invert_yaxis()
+    ax.set_xlabel("time / time of the reference (compiled kernels, one thread)")
+    ax.plot([], [], color="k", lw=2, label="arithmetic predicts")
+    ax.plot([], [], color="#dd8452", lw=2, ls="--", label="memory traffic predicts")
+    ax.legend(fontsize=7, loc="lower right")
+    return fig
