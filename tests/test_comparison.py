@@ -14,6 +14,7 @@ from rotations.comparison import (
     counts,
     drift,
     interpolation_quality,
+    kernels,
     singularities,
     storage,
     timing,
@@ -229,97 +230,226 @@ def test_trouble_sweeps_find_singularities_and_cuts():
     assert group["quaternion"]["fraction"] == 0.0
 
 
-# --- verdict rules ----------------------------------------------------------------------------
+# --- compiled kernels -------------------------------------------------------------------------
 
 
-def test_pick_applies_the_threshold():
-    assert verdict.pick({"a": 1.0, "b": 2.0}) == ("a", "a", 2.0)
-    winner, best, margin = verdict.pick({"a": 1.0, "b": 1.2})
-    assert winner is None and best == "a" and margin == pytest.approx(1.2)
-    assert verdict.pick({"a": 5.0, "b": 1.0}, lower_is_better=False)[0] == "a"
-    assert verdict.pick({"only": 3.0})[0] == "only"
-    with pytest.raises(ValueError):
-        verdict.pick({})
+def _pairs(n=120, seed=11):
+    rng = np.random.default_rng(seed)
+    p, q = rt.random_quaternion(n, rng), rt.random_quaternion(n, rng)
+    return rng, p, q, rt.matrix_from_quaternion(p), rt.matrix_from_quaternion(q)
 
 
-def _synthetic(**overrides) -> dict:
-    m = {
-        "numbers": {"matrix": 9, "quaternion": 4, "Euler angles": 3, "axis-angle": 4,
-                    "rotation vector": 3},
-        "singular": {"matrix": False, "quaternion": False, "Euler angles": True,
-                     "axis-angle": True, "rotation vector": False},
-        "decode_ns": {"matrix": 0.0, "quaternion": 50.0, "Euler angles": 100.0,
-                      "axis-angle": 120.0, "rotation vector": 200.0},
-        "compose_ns": {"quaternion": 30.0, "matrix": 90.0, "Euler angles": 900.0},
-        "compose_counts": {"quaternion": 28, "matrix": 45},
-        "rotate_many_ns": {"matrix": 5.0, "quaternion, per point": 40.0},
-        "interp_variation": {"Euler-angle lerp": 0.1, "matrix lerp + SVD": 1.5, "nlerp": 0.3,
-                             "slerp": 1e-14},
-        "interp_excess": {"Euler-angle lerp": 0.2, "matrix lerp + SVD": 0.0, "nlerp": 0.0,
-                          "slerp": 0.0},
-        "integration_ns": {"quaternion": 100.0, "matrix": 400.0},
-        "integration_angle_error": {"quaternion": 1e-13, "matrix": 3e-13},
-        "ill_fraction": {"Euler angles": 0.02, "axis-angle": 0.0, "rotation vector": 0.0,
-                         "quaternion": 0.0},
-        "ill_threshold": 10.0,
-        "accept_us": 40.0,
-        "n_large": 1000,
-        "drift_steps": 100,
-    }  # fmt: skip
-    m.update(overrides)
-    return m
+def test_compiled_products_and_rotations_agree_with_the_package():
+    rng, p, q, A, B = _pairs()
+    v = rng.normal(size=(p.shape[0], 3))
+    o4, o3, o9 = np.empty_like(p), np.empty_like(v), np.empty_like(A)
+    kernels.quaternion_multiply(p, q, o4)
+    assert np.allclose(o4, rt.quaternion_multiply(p, q), atol=1e-14)
+    kernels.matrix_multiply(A, B, o9)
+    assert np.allclose(o9, A @ B, atol=1e-14)
+    for f in (kernels.quaternion_apply_one, kernels.quaternion_apply_one_convert):
+        f(q[0], v, o3)
+        assert np.allclose(o3, rt.rotate_vectors(q[0], v), atol=1e-13)
+    kernels.matrix_apply_one(B[0], v, o3)
+    assert np.allclose(o3, v @ B[0].T, atol=1e-13)
+    for f, x in ((kernels.quaternion_apply_each, q), (kernels.quaternion_apply_each_convert, q),
+                 (kernels.matrix_apply_each, B)):  # fmt: skip
+        f(x, v, o3)
+        assert np.allclose(o3, rt.rotate_vectors(q, v), atol=1e-13), f
+    ea, eb = rt.euler_from_matrix(A, "ZYX"), rt.euler_from_matrix(B, "ZYX")
+    for f in (kernels.euler_compose_via_matrix, kernels.euler_compose_via_quaternion):
+        f(ea, eb, o3)
+        assert np.allclose(rt.matrix_from_euler(o3, "ZYX"), A @ B, atol=1e-12), f
 
 
-def _winners(m, **kw) -> dict[str, str]:
-    return {r.task: r.winner for r in verdict.build_verdict(m, **kw)}
+def test_compiled_renormalisations():
+    rng, _, q, _, B = _pairs()
+    noisy = B + 1e-5 * rng.normal(size=B.shape)
+    nearest = rt.nearest_rotation_matrix(noisy)
+    out = np.empty_like(B)
+    kernels.matrix_polar_svd(noisy, out)
+    assert np.allclose(out, nearest, atol=1e-13)
+    kernels.matrix_bjorck(noisy, out)
+    # One step squares the orthogonality error: far below the input's, not yet at rounding.
+    err_in, err_out = drift.orthogonality_error(noisy).max(), drift.orthogonality_error(out).max()
+    assert err_out < 1e3 * err_in**2 and err_out < 1e-3 * err_in
+    kernels.matrix_gram_schmidt(noisy, out)
+    assert np.allclose(out, drift.gram_schmidt(noisy), atol=1e-14)
+    o4 = np.empty_like(q)
+    kernels.quaternion_normalize(3.0 * q, o4)
+    assert np.allclose(o4, q, atol=1e-15)
+    errs = drift.renormalisation_errors(300)
+    assert set(errs) == {"quaternion (divide by norm)", "matrix (Gram-Schmidt)",
+                         "matrix (Björck step)", "matrix (SVD)"}  # fmt: skip
+    assert errs["matrix (SVD)"]["moved"] < 1e-12 < errs["matrix (Gram-Schmidt)"]["moved"]
 
 
-def test_verdict_rules_pick_the_right_winners():
-    w = _winners(_synthetic())
-    assert w == {
-        "store": "quaternion",
-        "compose": "quaternion",
-        "rotate many points": "matrix",
-        "interpolate": "quaternion (slerp)",
-        "integrate angular velocity": "quaternion",
-        "show to a person": "Euler angles",
-        "accept from a person": "Euler angles",
-    }
-    for r in verdict.build_verdict(_synthetic()):
-        assert r.rule and any(ch.isdigit() for ch in r.reason)
+def test_compiled_integration_follows_a_constant_rotation():
+    _, p, _, A, _ = _pairs(2)
+    axis = np.array([0.6, 0.0, 0.8])
+    omega = np.tile(2.0 * axis, (1000, 1))  # 2 rad/s for 1 s in steps of 1 ms
+    exact = rt.matrix_from_axis_angle(axis, 2.0)
+    fq, fR = np.empty(4), np.empty((3, 3))
+    kernels.integrate_quaternion(p[0], omega, 1e-3, 100, fq)
+    kernels.integrate_matrix(A[0], omega, 1e-3, 100, fR)
+    assert np.allclose(rt.matrix_from_quaternion(fq), A[0] @ exact, atol=1e-12)
+    assert np.allclose(fR, A[0] @ exact, atol=1e-12)
 
 
-def test_verdict_ties_below_the_threshold():
-    m = _synthetic(compose_ns={"quaternion": 30.0, "matrix": 40.0, "Euler angles": 900.0})
-    assert _winners(m)["compose"] == "tie: quaternion / matrix"
-    assert _winners(m, threshold=1.2)["compose"] == "quaternion"
-    m = _synthetic(rotate_many_ns={"matrix": 10.0, "quaternion, per point": 12.0})
-    assert _winners(m)["rotate many points"].startswith("tie")
+def test_compiled_interpolants_are_the_same_geodesic():
+    rng, p, q, A, B = _pairs()
+    t = rng.uniform(size=p.shape[0])
+    s4, n4, g9 = np.empty_like(p), np.empty_like(p), np.empty_like(A)
+    kernels.interpolate_slerp(p, q, t, s4)
+    kernels.interpolate_nlerp(p, q, t, n4)
+    kernels.interpolate_matrix_geodesic(A, B, t, g9)
+    assert np.allclose(rt.matrix_from_quaternion(s4), g9, atol=1e-12)
+    assert np.allclose(rt.matrix_from_quaternion(s4), rt.matrix_from_quaternion(rt.slerp(p, q, t)),
+                       atol=1e-12)  # fmt: skip
+    assert np.allclose(rt.matrix_from_quaternion(n4), rt.matrix_from_quaternion(rt.nlerp(p, q, t)),
+                       atol=1e-12)  # fmt: skip
+    # Near a half turn the axis comes from the symmetric part.
+    h = rt.quaternion_from_axis_angle(rng.normal(size=(p.shape[0], 3)), np.pi - 1e-10)
+    q2 = rt.quaternion_multiply(p, h)
+    kernels.interpolate_slerp(p, q2, t, s4)
+    kernels.interpolate_matrix_geodesic(A, rt.matrix_from_quaternion(q2), t, g9)
+    assert np.allclose(rt.matrix_from_quaternion(s4), g9, atol=1e-7)
+    quality = interpolation_quality.geodesic_quality(10, n_samples=9)
+    assert quality["variation"]["matrix geodesic"] < 1e-9 < quality["variation"]["nlerp"]
 
 
-def test_verdict_rules_follow_the_measurements():
-    # Faster matrices win composition; a cheap rotation vector wins storage.
-    m = _synthetic(compose_ns={"quaternion": 90.0, "matrix": 30.0, "Euler angles": 900.0})
-    assert _winners(m)["compose"] == "matrix"
-    decode = {"matrix": 0.0, "quaternion": 50.0, "Euler angles": 100.0, "axis-angle": 120.0,
-              "rotation vector": 60.0}  # fmt: skip
-    assert _winners(_synthetic(decode_ns=decode))["store"] == "rotation vector"
-    # A cheaper integration step that drifts much more in angle is not a win.
-    err = {"quaternion": 1e-11, "matrix": 1e-13}
-    assert _winners(_synthetic(integration_angle_error=err))[
-        "integrate angular velocity"
-    ].startswith("tie")
-    # A method that leaves the shortest path cannot win interpolation, however even its speed.
-    var = {"Euler-angle lerp": 1e-16, "matrix lerp + SVD": 1.5, "nlerp": 0.3, "slerp": 1e-14}
-    assert _winners(_synthetic(interp_variation=var))["interpolate"] == "quaternion (slerp)"
+def test_kernel_specs_counts_and_suite_cover_the_same_candidates():
+    kc = counts.kernel_counts(100)
+    suite = timing.compiled_suite(200)
+    for job, cands in suite.items():
+        assert timing.COMPILED_GROUPS[job] in cands
+        for c in cands:
+            assert (job, c) in kernels.KERNELS
+            assert (job, c) in kc or c == "matrix (SVD)"
+    assert set(kernels.KERNELS) == {(j, c) for j, cands in suite.items() for c in cands}
+    # The renormalisation's cost is amortised over the cadence.
+    a1 = counts.kernel_counts(1)[("integration step", "quaternion")]["arithmetic"]
+    a100 = kc[("integration step", "quaternion")]["arithmetic"]
+    qn = counts.arithmetic(counts.count_row("renormalise", "quaternion q"))
+    assert a1 - a100 == pytest.approx(qn * 0.99)
+    dec = counts.decode_counts()
+    assert dec["matrix"]["arithmetic"] == 0 and dec["quaternion"]["trig"] == 0
+    assert (
+        dec["quaternion"]["arithmetic"]
+        == counts.count_row("quaternion to matrix", "unit q")["arithmetic"]
+    )
+    with pytest.raises(ValueError, match="unknown"):
+        timing.compiled_suite(5, ("nonsense",))
 
 
-def test_collect_measurements_runs_end_to_end():
-    cfg = verdict.Config(
-        n_large=500, n_medium=500, repeats=1, drift_steps=200, interp_pairs=8,
-        group_samples=50, storage_n=100,
-    )  # fmt: skip
-    m = verdict.collect_measurements(cfg)
-    rows = verdict.build_verdict(m)
-    assert len(rows) == 7 and m["n_large"] == 500 and m["drift_steps"] == 200
-    assert m["singular"]["Euler angles"] and not m["singular"]["quaternion"]
+def test_prediction_rows_name_the_closer_prediction():
+    res = timing.measure_compiled(2000, ("rotate many points",), repeats=3, min_time=1e-4)
+    rows = timing.prediction_rows(res)
+    assert {r["candidate"] for r in rows} == {"quaternion, per point", "quaternion, convert once"}
+    for r in rows:
+        assert r["low"] <= r["ratio"] <= r["high"]
+        pred = r[r["closer"]]
+        other = r["memory" if r["closer"] == "arithmetic" else "arithmetic"]
+        assert abs(np.log(r["ratio"] / pred)) <= abs(np.log(r["ratio"] / other))
+        assert r["off"] == pytest.approx(r["ratio"] / pred)
+
+
+# --- bootstrap intervals and the verdict rules ------------------------------------------------
+
+
+def _side_by_side(samples: dict[str, list[float]], n: int = 1000) -> timing.SideBySide:
+    return timing.SideBySide(
+        n=n,
+        repeats=len(next(iter(samples.values()))),
+        seconds={k: float(np.median(v)) for k, v in samples.items()},
+        samples=samples,
+        number={k: 1 for k in samples},
+    )
+
+
+def test_ratio_interval_is_deterministic_and_brackets_the_ratio():
+    rng = np.random.default_rng(0)
+    a = list(3.0 * (1 + 0.05 * rng.random(25)))
+    b = list(1.0 * (1 + 0.05 * rng.random(25)))
+    res = _side_by_side({"a": a, "b": b})
+    r, lo, hi = res.ratio_interval("a", "b")
+    assert res.ratio_interval("a", "b") == (r, lo, hi)
+    assert lo <= r <= hi and 2.7 < lo and hi < 3.3
+    assert r == pytest.approx(np.quantile(a, 0.2) / np.quantile(b, 0.2))
+    # A disturbed sample (load adds time) barely moves the fast-time ratio.
+    a2 = a.copy()
+    a2[3] *= 10
+    assert _side_by_side({"a": a2, "b": b}).ratio_interval("a", "b")[0] == pytest.approx(
+        r, rel=0.05
+    )
+
+
+def test_decide_interval_wins_only_when_the_interval_clears_the_threshold():
+    assert verdict.decide_interval(2.1, 3.0, 2.0) == "win"
+    assert verdict.decide_interval(1.9, 2.5, 2.0) == "tie"  # straddles
+    assert verdict.decide_interval(1.1, 1.3, 2.0) == "tie"  # below
+    with pytest.raises(ValueError, match="low <= high"):
+        verdict.decide_interval(3.0, 2.0, 2.0)
+
+
+def test_timing_row_applies_the_interval_rule():
+    rng = np.random.default_rng(1)
+    fast = list(1 + 0.02 * rng.random(21))
+    clear = _side_by_side({"q": fast, "m": list(3 * (1 + 0.02 * rng.random(21)))})
+    row = verdict.timing_row("job", clear, {"quaternion": "q", "matrix": "m"}, 2.0, "rule")
+    assert row.winner == "quaternion" and "2x" in row.rule and "N = 1,000" in row.reason
+    near = _side_by_side({"q": fast, "m": list(2 * (1 + 0.02 * rng.random(21)))})
+    row = verdict.timing_row("job", near, {"quaternion": "q", "matrix": "m"}, 2.0, "rule")
+    assert row.winner == "tie: quaternion / matrix"
+    # A tie reads the same whichever candidate was faster.
+    flipped = _side_by_side({"q": list(1.1 * np.array(fast)), "m": fast})
+    row = verdict.timing_row("job", flipped, {"quaternion": "q", "matrix": "m"}, 2.0, "rule")
+    assert row.winner == "tie: quaternion / matrix"
+    with pytest.raises(ValueError, match="two"):
+        verdict.timing_row("job", clear, {"quaternion": "q"}, 2.0, "rule")
+
+
+def test_store_row_is_decided_by_structure():
+    m = verdict._measure_store(verdict.Context(verdict.Config(storage_n=10)))
+    row = verdict._decide_store(m, verdict.THRESHOLD)
+    assert row.winner == "quaternion"
+    # Every three-number representation has a singular set (Stuelpnagel 1964).
+    for rep, n in m["numbers"].items():
+        assert m["singular"][rep] == (verdict.SINGULAR_SETS[rep] is not None)
+        if n == 3:
+            assert m["singular"][rep], rep
+    # Without its singular set the rotation vector (3 numbers) would win.
+    m2 = m | {"singular": m["singular"] | {"rotation vector": False}}
+    assert verdict._decide_store(m2, verdict.THRESHOLD).winner == "rotation vector"
+
+
+# The verdict's own timing configuration (a smaller batch puts some ratios close to the
+# threshold, where a row can rightly fall either side); the other measurements are small.
+SMALL = verdict.Config(
+    n_large=verdict.LIGHT.n_large, repeats=verdict.LIGHT.repeats, min_time=verdict.LIGHT.min_time,
+    drift_steps=300, interp_pairs=8, group_samples=50, storage_n=100,
+)  # fmt: skip
+
+
+def test_verdict_is_the_same_when_measured_twice():
+    first = verdict.build_verdict(verdict.collect_measurements(SMALL))
+    second = verdict.build_verdict(verdict.collect_measurements(SMALL))
+    assert [r.task for r in first] == [t.name for t in verdict.TASKS]
+    assert verdict.winners(first) == verdict.winners(second)
+    for r in first:
+        assert r.rule and any(ch.isdigit() for ch in r.reason), r
+
+
+def test_a_task_from_elsewhere_joins_the_table():
+    def measure(ctx):
+        return {"result": _side_by_side({"a": [1.0] * 5, "b": [5.0] * 5}), "n": ctx.config.n_large}
+
+    def decide(m, threshold):
+        return verdict.timing_row("new job", m["result"], {"quaternion": "a", "matrix": "b"},
+                                  threshold, "cheaper")  # fmt: skip
+
+    tasks = (verdict.Task("new job", measure, decide),)
+    m = verdict.collect_measurements(verdict.Config(storage_n=10), tasks=tasks)
+    rows = verdict.build_verdict(m, tasks=tasks)
+    assert [r.winner for r in rows] == ["quaternion"] and m["new job"]["n"] == 10**6
+    assert verdict.build_verdict(m, threshold=10.0, tasks=tasks)[0].winner.startswith("tie")

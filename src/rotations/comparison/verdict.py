@@ -7,8 +7,8 @@ repeats, resampled in pairs) of the ratio of the two candidates' fast times, the
 of each one's samples (load only ever adds time, so a low quantile is what the candidate costs
 when undisturbed; :meth:`SideBySide.ratio_interval`). A representation wins only when the whole
 interval lies beyond the threshold (default :data:`THRESHOLD`); when the interval straddles the
-threshold, or lies below it, the row is a tie. All timings are of the compiled kernels of :mod:`.kernels`, written with the same care for
-every representation.
+threshold, or lies below it, the row is a tie. All timings are of the compiled kernels of
+:mod:`.kernels`, written with the same care for every representation.
 
 Adding a row
 ------------
@@ -125,6 +125,7 @@ FULL = Config(repeats=15, drift_steps=5 * 10**4)
 #: A lighter configuration (the verdict chapter's): smaller batches, fewer drift steps.
 LIGHT = Config(
     n_large=2 * 10**5,
+    repeats=41,
     drift_steps=2 * 10**4,
     interp_pairs=100,
     group_samples=2000,
@@ -368,18 +369,33 @@ def _decide_rotate_each(m: Mapping, t: float) -> VerdictRow:
     )
 
 
+#: A repair is exact when it leaves the constraint met and the nearest rotation to within these.
+EXACT_REPAIR = {"after": 1e-12, "moved": 1e-12}
+
+
 def _decide_renormalise(m: Mapping, t: float) -> VerdictRow:
-    res, moved = m["result"], m["moved"]
-    best_m = min(("matrix (Gram-Schmidt)", "matrix (Björck step)"), key=res.fast)
-    note = "angle to the nearest rotation left by each: " + ", ".join(
-        f"{k} {_g(v)} rad" for k, v in moved.items()
+    quaternion, matrix, errors = m["result"], m["svd"], m["errors"]
+    exact = {
+        k: v["after"] < EXACT_REPAIR["after"] and v["moved"] < EXACT_REPAIR["moved"]
+        for k, v in errors.items()
+    }
+    inexact = [k for k, ok in exact.items() if not ok]
+    note = "; ".join(
+        f"{k} is not exact (turns the rotation by {_g(errors[k]['moved'])} rad, leaves a "
+        f"constraint error of {_g(errors[k]['after'])}) though it costs "
+        f"{_g(quaternion.fast(k) / quaternion.fast('quaternion (divide by norm)'))}x the division"
+        for k in inexact
+        if k in quaternion.seconds
     )
+    if not exact["quaternion (divide by norm)"] or not exact["matrix (SVD)"]:
+        raise ValueError(f"errors: the division and the SVD must be exact repairs, got {errors}")
     return timing_row(
         "renormalise",
-        res,
-        {"quaternion": "quaternion (divide by norm)", "matrix": best_m},
+        matrix,
+        {"quaternion": "quaternion (divide by norm)", "matrix": "matrix (SVD)"},
         t,
-        "cheapest compiled repair of a slightly perturbed rotation (the SVD is timed apart)",
+        f"cheapest exact repair (constraint met to {EXACT_REPAIR['after']:g} and the nearest "
+        f"rotation kept to {EXACT_REPAIR['moved']:g} rad) of a slightly perturbed rotation",
         note,
     )
 
@@ -387,9 +403,9 @@ def _decide_renormalise(m: Mapping, t: float) -> VerdictRow:
 def _measure_renormalise(ctx: Context) -> dict:
     from .drift import renormalisation_errors
 
-    left = ctx.once("renorm", lambda: renormalisation_errors(2000, seed=ctx.seed))
-    moved = {k: v["moved"] for k, v in left.items()}
-    return {"result": ctx.compiled()["renormalise"], "moved": moved}
+    errors = ctx.once("renorm", lambda: renormalisation_errors(2000, seed=ctx.seed))
+    c = ctx.compiled()
+    return {"result": c["renormalise"], "svd": c["renormalise by SVD"], "errors": errors}
 
 
 def _decide_interpolate(m: Mapping, t: float) -> VerdictRow:
