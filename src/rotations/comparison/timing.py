@@ -102,14 +102,23 @@ def single_threaded_blas() -> Iterator[bool]:
         setter(before)
 
 
+def _numba_version() -> str:
+    try:
+        from importlib.metadata import version
+
+        return version("numba")
+    except Exception:  # pragma: no cover - numba is a dependency
+        return "unknown"
+
+
 def machine_info() -> dict[str, str]:
     """The machine and the versions a measurement was taken with.
 
     Returns
     -------
     dict
-        ``python``, ``numpy``, ``system`` (``platform.platform()``), ``machine``, ``processor``
-        (``platform.processor()``, or the CPU model from ``/proc/cpuinfo`` when that is empty)
+        ``python``, ``numpy``, ``numba``, ``system`` (``platform.platform()``), ``machine``,
+        ``processor`` (``platform.processor()``, or the CPU model from ``/proc/cpuinfo`` when that is empty)
         and ``cores`` (``os.cpu_count()``; the ones this process may use in parentheses).
     """
     processor = platform.processor()
@@ -124,6 +133,7 @@ def machine_info() -> dict[str, str]:
     return {
         "python": sys.version.split()[0],
         "numpy": np.__version__,
+        "numba": _numba_version(),
         "system": platform.platform(),
         "machine": platform.machine(),
         "processor": model or processor or "unknown",

@@ -259,8 +259,12 @@ def timing_row(
     best, runner = ranked[0], ranked[1]
     med, low, high = result.ratio_interval(candidates[runner], candidates[best], LEVEL)
     won = decide_interval(low, high, threshold) == "win"
+
+    def named(rep: str) -> str:
+        return rep if candidates[rep] == rep else f"{rep} ({candidates[rep]})"
+
     reason = (
-        f"{runner} ({candidates[runner]}) / {best} ({candidates[best]}) time ratio "
+        f"{named(runner)} / {named(best)} time ratio "
         f"{_g(med)} (fastest fifth of {result.repeats} interleaved repeats; {100 * LEVEL:.0f}% "
         f"bootstrap interval [{_g(low)}, {_g(high)}]) at N = {result.n:,}"
     ) + (f"; {note}" if note else "")
