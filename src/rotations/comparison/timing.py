@@ -118,8 +118,8 @@ def machine_info() -> dict[str, str]:
     -------
     dict
         ``python``, ``numpy``, ``numba``, ``system`` (``platform.platform()``), ``machine``,
-        ``processor`` (``platform.processor()``, or the CPU model from ``/proc/cpuinfo`` when that is empty)
-        and ``cores`` (``os.cpu_count()``; the ones this process may use in parentheses).
+        ``processor`` (``platform.processor()``, or the CPU model from ``/proc/cpuinfo`` when
+        that is empty) and ``cores`` (``os.cpu_count()``; the ones this process may use in parentheses).
     """
     processor = platform.processor()
     try:
