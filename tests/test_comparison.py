@@ -435,7 +435,9 @@ def test_verdict_is_the_same_when_measured_twice():
     first = verdict.build_verdict(verdict.collect_measurements(SMALL))
     second = verdict.build_verdict(verdict.collect_measurements(SMALL))
     assert [r.task for r in first] == [t.name for t in verdict.TASKS]
-    assert verdict.winners(first) == verdict.winners(second)
+    differ = [(a.task, a.reason, b.reason) for a, b in zip(first, second, strict=True)
+              if a.winner != b.winner]  # fmt: skip
+    assert not differ, differ
     for r in first:
         assert r.rule and any(ch.isdigit() for ch in r.reason), r
 

@@ -119,7 +119,8 @@ def machine_info() -> dict[str, str]:
     dict
         ``python``, ``numpy``, ``numba``, ``system`` (``platform.platform()``), ``machine``,
         ``processor`` (``platform.processor()``, or the CPU model from ``/proc/cpuinfo`` when
-        that is empty) and ``cores`` (``os.cpu_count()``; the ones this process may use in parentheses).
+        that is empty) and ``cores`` (``os.cpu_count()``; the ones this process may use in
+        parentheses).
     """
     processor = platform.processor()
     try:
@@ -623,6 +624,27 @@ def _compiled_inputs(n: int, seed: int) -> dict:
     return {"rng": rng, "p": p, "q": q, "A": A, "B": B, "v": rng.normal(size=(n, 3))}
 
 
+_PAGE = 4096
+_STAGGER = 64 * 5  # bytes between the page offsets of successive arrays (a cache-line multiple)
+
+
+def _staggered(a: np.ndarray, slot: int) -> np.ndarray:
+    """A contiguous copy of ``a`` whose first byte sits ``slot * 320`` bytes into a page.
+
+    Streaming kernels slow down by large, erratic factors when an input and an output start at
+    the same offset within a page (their addresses alias in the processor's store buffer), and
+    where numpy's allocator puts an array differs from run to run. Placing every array of a
+    timing at its own page offset removes that lottery, for every candidate alike.
+    """
+    a = np.asarray(a)
+    offset = (slot * _STAGGER) % _PAGE
+    buf = np.empty(a.nbytes + 2 * _PAGE, dtype=np.uint8)
+    start = (-buf.ctypes.data) % _PAGE + offset
+    out = buf[start : start + a.nbytes].view(a.dtype).reshape(a.shape)
+    out[...] = a
+    return out
+
+
 def compiled_suite(
     n: int, groups: tuple[str, ...] | None = None, seed: int = 0, renorm_every: int = 100
 ) -> dict[str, dict[str, Thunk]]:
@@ -656,12 +678,15 @@ def compiled_suite(
         raise ValueError(f"groups: unknown {unknown}; choose from {list(COMPILED_GROUPS)}")
     K.warm_up()
     d = _compiled_inputs(n, seed)
-    p, q, A, B, v, rng = (d[k] for k in ("p", "q", "A", "B", "v", "rng"))
-    o3, o4, o9 = np.empty((n, 3)), np.empty((n, 4)), np.empty((n, 3, 3))
+    rng = d["rng"]
+    p, q, A, B, v = (_staggered(d[k], i) for i, k in enumerate(("p", "q", "A", "B", "v")))
+    o3, o4, o9 = (
+        _staggered(np.zeros(sh), 5 + i) for i, sh in enumerate(((n, 3), (n, 4), (n, 3, 3)))
+    )
 
     def part(*arrays, job):
         m = max(1, n // SMALLER[job])
-        return [np.ascontiguousarray(a[:m]) for a in arrays]
+        return [_staggered(a[:m], i) for i, a in enumerate(arrays)]
 
     out: dict[str, dict[str, Thunk]] = {}
     if "compose" in names:
@@ -693,8 +718,8 @@ def compiled_suite(
             "quaternion, convert each": lambda: K.quaternion_apply_each_convert(q, v, o3),
         }
     if "renormalise" in names or "renormalise by SVD" in names:
-        nq = q * (1 + 1e-6 * rng.normal(size=(n, 1)))
-        nR = B + 1e-6 * rng.normal(size=(n, 3, 3))
+        nq = _staggered(q * (1 + 1e-6 * rng.normal(size=(n, 1))), 8)
+        nR = _staggered(B + 1e-6 * rng.normal(size=(n, 3, 3)), 9)
     if "renormalise" in names:
         out["renormalise"] = {
             "quaternion (divide by norm)": lambda: K.quaternion_normalize(nq, o4),
