@@ -455,3 +455,18 @@ def test_a_task_from_elsewhere_joins_the_table():
     rows = verdict.build_verdict(m, tasks=tasks)
     assert [r.winner for r in rows] == ["quaternion"] and m["new job"]["n"] == 10**6
     assert verdict.build_verdict(m, threshold=10.0, tasks=tasks)[0].winner.startswith("tie")
+
+
+def test_compiled_figure_draws_one_bar_per_candidate():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from rotations.figures import comparison as figures
+
+    res = timing.measure_compiled(500, ("compose", "rotate many points"), repeats=3, min_time=1e-4)
+    rows = timing.prediction_rows(res)
+    fig = figures.compiled_figure(rows)
+    ax = fig.axes[0]
+    assert len(ax.patches) == len(rows) == 3
+    labels = [t.get_text() for t in ax.get_yticklabels()]
+    assert labels[0] == "compose: quaternion / matrix"
