@@ -759,24 +759,47 @@ def measure_compiled(
     min_time: float = 2e-3,
     renorm_every: int = 100,
 ) -> dict[str, SideBySide]:
-    """Time the compiled jobs of :func:`compiled_suite` side by side, one job at a time.
+    """Time the compiled jobs of :func:`compiled_suite` side by side, interleaved across jobs.
 
     Every kernel is compiled (or loaded from numba's cache) and called once before any timing,
-    so no compilation is ever timed. Arguments as :func:`measure_operations`.
+    so no compilation is ever timed. Each repeat takes one sample of every candidate of every
+    job (in orders rotated from one repeat to the next), so the samples of a job are spread over
+    the whole measurement rather than taken in one stretch: a spell of load on a shared machine
+    falls on a few repeats of every job, not on all the repeats of one. Arguments as
+    :func:`measure_operations`.
 
     Returns
     -------
     dict
         Job name to :class:`SideBySide`.
     """
+    if repeats < 1:
+        raise ValueError(f"repeats: must be at least 1, got {repeats}")
     suite = compiled_suite(n, groups, seed, renorm_every)
+    jobs = list(suite)
+    samples = {g: {c: [] for c in suite[g]} for g in jobs}
     with single_threaded_blas():
-        return {
-            g: time_side_by_side(
-                c, n=max(1, n // SMALLER.get(g, 1)), repeats=repeats, min_time=min_time
-            )
-            for g, c in suite.items()
-        }
+        number = {g: {c: calibrate_number(f, min_time) for c, f in suite[g].items()} for g in jobs}
+        for r in range(repeats):
+            for g in jobs[r % len(jobs) :] + jobs[: r % len(jobs)]:
+                names = list(suite[g])
+                shift = r % len(names)
+                for c in names[shift:] + names[:shift]:
+                    f, k = suite[g][c], number[g][c]
+                    t0 = time.perf_counter()
+                    for _ in range(k):
+                        f()
+                    samples[g][c].append((time.perf_counter() - t0) / k)
+    return {
+        g: SideBySide(
+            n=max(1, n // SMALLER.get(g, 1)),
+            repeats=repeats,
+            seconds={c: float(np.median(v)) for c, v in samples[g].items()},
+            samples=samples[g],
+            number=number[g],
+        )
+        for g in jobs
+    }
 
 
 def numpy_versus_compiled(n: int, repeats: int = 15, seed: int = 0, min_time: float = 2e-3):
