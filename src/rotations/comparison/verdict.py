@@ -48,8 +48,13 @@ __all__ = [
     "winners",
 ]
 
-#: A timing ratio decides a row only when its whole interval lies beyond this factor.
-THRESHOLD = 2.0
+#: A timing ratio decides a row only when its whole interval lies beyond this factor. It is a
+#: choice: a smaller factor decides more rows and lets a row flip between builds when its ratio
+#: sits near the factor. On the (shared, loaded) machine the book was written on, the compiled
+#: ratios of the timing rows came out near 1, 1.2-1.3, 1.5, 2.2 and 1000 from run to run; the
+#: factor sits between the interpolation ratio (about 1.5) and the composition ratio (about
+#: 2.2, what memory traffic predicts), some 15 % from each.
+THRESHOLD = 1.75
 
 #: Confidence level of the bootstrap interval that decides a timing row.
 LEVEL = 0.95
