@@ -9,8 +9,10 @@ setting is to take effect (BLAS reads the variables once, at load time)::
 
 Each operation is timed interleaved with its anchor (project, anchor, anchor,
 project, ... so that drift and frequency changes hit both alike); the median
-of the repeats is reported as nanoseconds per element, and the ratio
-project/anchor is compared with the target.
+of the repeats is reported as nanoseconds per element (batch operations) or per
+call (single-rotation operations, each sample a loop of calls), and the ratio
+project/anchor is compared with the target. :func:`import_times` measures the
+compile time of a first import with an empty numba cache, and a warm import.
 """
 
 from __future__ import annotations
@@ -20,6 +22,9 @@ import os
 for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMEXPR_NUM_THREADS"):
     os.environ.setdefault(_var, "1")
 
+import subprocess  # noqa: E402
+import sys  # noqa: E402
+import tempfile  # noqa: E402
 import time  # noqa: E402
 from collections.abc import Callable  # noqa: E402
 from dataclasses import dataclass  # noqa: E402
@@ -27,7 +32,7 @@ from typing import Any  # noqa: E402
 
 import numpy as np  # noqa: E402
 
-__all__ = ["Op", "default_ops", "format_table", "measure"]
+__all__ = ["Op", "default_ops", "format_table", "import_times", "measure", "single_ops"]
 
 Thunk = Callable[[], Any]
 
@@ -50,6 +55,10 @@ class Op:
         outside the timing).
     note : str
         Free-form remark printed under the table.
+    calls : int
+        0 for a batch operation (one call per sample, timed per element); otherwise the
+        operation acts on a single rotation and each sample is a loop of ``calls`` calls,
+        timed per call.
     """
 
     name: str
@@ -57,9 +66,15 @@ class Op:
     target: float
     setup: Callable[[int, np.random.Generator], tuple[Thunk, Thunk]]
     note: str = ""
+    calls: int = 0
 
 
-def _time(f: Thunk) -> float:
+def _time(f: Thunk, calls: int = 0) -> float:
+    if calls:
+        t0 = time.perf_counter()
+        for _ in range(calls):
+            f()
+        return (time.perf_counter() - t0) / calls
     t0 = time.perf_counter()
     f()
     return time.perf_counter() - t0
@@ -81,33 +96,34 @@ def measure(ops: list[Op], n: int, repeats: int = 7, seed: int = 0) -> list[dict
     Returns
     -------
     list of dict
-        One dict per op with keys ``name``, ``anchor``, ``n``, ``project_ns``,
-        ``anchor_ns`` (median nanoseconds per element), ``ratio``, ``target``
-        and ``passed``.
+        One dict per op with keys ``name``, ``anchor``, ``n`` (1 for a single-rotation
+        op), ``project_ns``, ``anchor_ns`` (median nanoseconds per element, or per call),
+        ``ratio``, ``target`` and ``passed``.
     """
     rows = []
     for op in ops:
         rng = np.random.default_rng(seed)
-        proj, anch = op.setup(n, rng)
+        size = 1 if op.calls else n
+        proj, anch = op.setup(size, rng)
         proj()
         anch()
         tp: list[float] = []
         ta: list[float] = []
         for r in range(repeats):
             if r % 2 == 0:
-                tp.append(_time(proj))
-                ta.append(_time(anch))
+                tp.append(_time(proj, op.calls))
+                ta.append(_time(anch, op.calls))
             else:
-                ta.append(_time(anch))
-                tp.append(_time(proj))
-        p_ns = float(np.median(tp)) * 1e9 / n
-        a_ns = float(np.median(ta)) * 1e9 / n
+                ta.append(_time(anch, op.calls))
+                tp.append(_time(proj, op.calls))
+        p_ns = float(np.median(tp)) * 1e9 / size
+        a_ns = float(np.median(ta)) * 1e9 / size
         ratio = p_ns / a_ns
         rows.append(
             {
                 "name": op.name,
                 "anchor": op.anchor,
-                "n": n,
+                "n": size,
                 "project_ns": p_ns,
                 "anchor_ns": a_ns,
                 "ratio": ratio,
@@ -122,7 +138,7 @@ def measure(ops: list[Op], n: int, repeats: int = 7, seed: int = 0) -> list[dict
 def format_table(rows: list[dict[str, Any]], judge: bool = True) -> str:
     """Render rows from :func:`measure` as a fixed-width text table."""
     head = (
-        f"{'operation':<40} {'anchor':<36} {'N':>8} {'ns/elem':>9} {'anchor':>9} "
+        f"{'operation':<40} {'anchor':<36} {'N':>8} {'ns/op':>9} {'anchor':>9} "
         f"{'ratio':>7} {'target':>7}  {'':4}"
     )
     lines = [head, "-" * len(head)]
@@ -243,30 +259,112 @@ def _slerp(n: int, rng: np.random.Generator) -> tuple[Thunk, Thunk]:
     return (lambda: rt.slerp(p, q, t)), (lambda: np.slerp_vectorized(P, Q, t))
 
 
+def _one_qmul(n: int, rng: np.random.Generator) -> tuple[Thunk, Thunk]:
+    from scipy.spatial.transform import Rotation
+
+    import rotations as rt
+
+    p, q = _quats(2, rng)
+    r1 = Rotation.from_quat(p, scalar_first=True)
+    r2 = Rotation.from_quat(q, scalar_first=True)
+    return (lambda: rt.quaternion_multiply(p, q)), (lambda: r1 * r2)
+
+
+def _one_rotate(n: int, rng: np.random.Generator) -> tuple[Thunk, Thunk]:
+    from scipy.spatial.transform import Rotation
+
+    import rotations as rt
+
+    q = _quats(1, rng)[0]
+    v = rng.normal(size=3)
+    r = Rotation.from_quat(q, scalar_first=True)
+    return (lambda: rt.rotate_vectors(q, v)), (lambda: r.apply(v))
+
+
+def _one_q2m(n: int, rng: np.random.Generator) -> tuple[Thunk, Thunk]:
+    from scipy.spatial.transform import Rotation
+
+    import rotations as rt
+
+    q = _quats(1, rng)[0]
+    r = Rotation.from_quat(q, scalar_first=True)
+    return (lambda: rt.matrix_from_quaternion(q)), (lambda: r.as_matrix())
+
+
+def _one_e2q(n: int, rng: np.random.Generator) -> tuple[Thunk, Thunk]:
+    from scipy.spatial.transform import Rotation
+
+    import rotations as rt
+
+    e = rng.uniform(-1.0, 1.0, size=3)
+    return (lambda: rt.quaternion_from_euler(e, "ZYX")), (lambda: Rotation.from_euler("ZYX", e))
+
+
+def single_ops(calls: int = 2000) -> list[Op]:
+    """Operations on one rotation, one call at a time (targets: per-call ratios)."""
+    return [
+        Op("quaternion_multiply, one pair", "scipy Rotation r1 * r2", 0.25, _one_qmul,
+           calls=calls),
+        Op("rotate_vectors, one q, one v", "scipy Rotation.apply", 0.5, _one_rotate,
+           calls=calls),
+        Op("matrix_from_quaternion, one q", "scipy Rotation.as_matrix", 1.0, _one_q2m,
+           calls=calls),
+        Op("quaternion_from_euler 'ZYX', one", "scipy Rotation.from_euler", 0.5, _one_e2q,
+           calls=calls),
+    ]
+
+
+def import_times() -> dict[str, float]:
+    """Seconds for ``import rotations`` in fresh processes: cold and warm numba cache.
+
+    Returns
+    -------
+    dict
+        ``cold``: the first import with an empty cache directory (``NUMBA_CACHE_DIR``), which
+        compiles every kernel; ``warm``: the next import, which loads them from that cache;
+        ``numba``: ``import numba`` alone (part of both).
+    """
+    code = "import time; t = time.perf_counter(); import {}; print(time.perf_counter() - t)"
+
+    def run(module: str, cache: str) -> float:
+        env = dict(os.environ, NUMBA_CACHE_DIR=cache)
+        res = subprocess.run(
+            [sys.executable, "-c", code.format(module)],
+            capture_output=True, text=True, env=env, check=True,
+        )
+        return float(res.stdout.strip().splitlines()[-1])
+
+    with tempfile.TemporaryDirectory(prefix="rotations-numba-") as cache:
+        cold = run("rotations", cache)
+        warm = run("rotations", cache)
+        numba = run("numba", cache)
+    return {"cold": cold, "warm": warm, "numba": numba}
+
+
 def default_ops(include_extras: bool = True) -> list[Op]:
     """The operations with their anchors and targets (ratios at N = 10^6)."""
     ops = [
-        Op("rotate_vectors, 1 q x N v", "v @ R.T (numpy matmul)", 1.2, _rot_one_many),
-        Op("rotate_vectors, N q x N v", "scipy Rotation.apply", 1.0, _rot_many_many),
-        Op("quaternion_multiply, N pairs", "numpy-quaternion p * q", 5.0, _qmul),
-        Op("matrix_from_quaternion", "scipy Rotation.as_matrix", 1.5, _q2m),
+        Op("quaternion_multiply, N pairs", "numpy-quaternion p * q", 1.0, _qmul),
+        Op("rotate_vectors, 1 q x N v", "v @ R.T (numpy matmul)", 1.0, _rot_one_many),
+        Op("rotate_vectors, N q x N v", "scipy Rotation.apply", 0.5, _rot_many_many),
+        Op("matrix_from_quaternion", "scipy Rotation.as_matrix", 0.8, _q2m),
         Op(
             "quaternion_from_matrix (validated)",
             "scipy from_matrix(assume_valid=True)",
-            6.0,
+            2.0,
             _m2q,
             "validation on: R^T R = I within 1e-6 and det > 0 checked for every matrix",
         ),
-        Op("quaternion_from_euler 'ZYX'", "scipy Rotation.from_euler", 0.2, _e2q),
-        Op("euler_from_quaternion 'ZYX'", "scipy Rotation.as_euler", 0.8, _q2e),
-        Op("slerp, N pairs", "numpy-quaternion slerp_vectorized", 1.0, _slerp),
+        Op("quaternion_from_euler 'ZYX'", "scipy Rotation.from_euler", 0.1, _e2q),
+        Op("euler_from_quaternion 'ZYX'", "scipy Rotation.as_euler", 0.3, _q2e),
+        Op("slerp, N pairs", "numpy-quaternion slerp_vectorized", 0.5, _slerp),
     ]
     if include_extras:
         ops.append(
             Op(
                 "quaternion_from_matrix(validate=False)",
                 "scipy from_matrix(assume_valid=True)",
-                6.0,
+                2.0,
                 _m2q_novalidate,
                 "extra: the same without the rotation check",
             )

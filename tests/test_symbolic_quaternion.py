@@ -188,8 +188,11 @@ def test_rodrigues(rng: np.random.Generator) -> None:
     assert rs.orthogonality_defect(r, [rs.unit_constraint(u)]) == sp.zeros(3)
     assert rs.determinant(r, [rs.unit_constraint(u)]) == 1
     g = rs.lambdify_array(rs.axis_angle_quaternion(), u, (theta,))
+    # the package returns the canonical one of ±q (w >= 0); the formula may give -q
     np.testing.assert_allclose(
-        g(axis, angle[:, None]), rotations.quaternion_from_axis_angle(axis, angle), atol=TOL
+        rotations.quaternion_canonical(g(axis, angle[:, None])),
+        rotations.quaternion_from_axis_angle(axis, angle),
+        atol=TOL,
     )
     h = rs.lambdify_array(rs.matrix_from_quaternion(rs.axis_angle_quaternion()), u, (theta,))
     np.testing.assert_allclose(h(axis, angle[:, None]), f(axis, angle[:, None]), atol=TOL)

@@ -222,11 +222,16 @@ def test_random_quaternion() -> None:
     assert rt.random_quaternion(0).shape == (0, 4)
 
 
-def test_import_pulls_numpy_only() -> None:
+def test_import_pulls_numpy_and_numba_only() -> None:
+    # numba loads parts of scipy when it is installed (its version check, and scipy.linalg's
+    # LAPACK bindings for its own linear algebra); the package itself never imports
+    # scipy.spatial, sympy, numpy-quaternion or a plotting library.
     code = (
         "import sys, rotations; "
-        "bad = [m for m in ('scipy', 'sympy', 'matplotlib', 'quaternion', 'pyvista') "
-        "if m in sys.modules]; print(bad); sys.exit(1 if bad else 0)"
+        "bad = [m for m in ('scipy.spatial', 'sympy', 'matplotlib', "
+        "'quaternion', 'pyvista') if m in sys.modules]; "
+        "bad += [m for m in ('numpy', 'numba') if m not in sys.modules]; "
+        "print(bad); sys.exit(1 if bad else 0)"
     )
     res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=False)
     assert res.returncode == 0, res.stdout + res.stderr

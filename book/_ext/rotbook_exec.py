@@ -10,6 +10,10 @@ writes anything to stderr (warnings included), fails with the notebook and cell 
 The cache lives in ``_build/.jupyter_cache/src-<hash of src/rotations>``: jupyter-cache keys a
 notebook on its own code only, so a change in the package must move to a new cache.
 
+Before the chapters start, one process imports :mod:`rotations`, which compiles its numba
+kernels into numba's on-disk cache (or finds them there); the chapters then only load them,
+instead of all compiling the same kernels at once on a fresh clone.
+
 Usage: ``python book/_ext/rotbook_exec.py [--jobs N] [--force] [notebooks/NN_name.md ...]``
 """
 
@@ -19,6 +23,7 @@ import argparse
 import hashlib
 import os
 import shutil
+import subprocess
 import sys
 import time
 from concurrent.futures import ProcessPoolExecutor
@@ -146,6 +151,28 @@ def is_cached(cache, path: Path) -> bool:
     return True
 
 
+def warm_kernels() -> float:
+    """Compile (or load) the package's numba kernels in one process; return the seconds.
+
+    Raises
+    ------
+    RuntimeError
+        If the import fails or writes to stderr: a numba warning printed here would not
+        reappear in the chapters, which load the kernels from the cache.
+    """
+    start = time.perf_counter()
+    res = subprocess.run(
+        [sys.executable, "-c", "import rotations"],
+        capture_output=True,
+        text=True,
+        env={**os.environ, **KERNEL_ENV},
+        check=False,
+    )
+    if res.returncode != 0 or res.stderr.strip():
+        raise RuntimeError(f"importing rotations (compiling its kernels) failed:\n{res.stderr}")
+    return time.perf_counter() - start
+
+
 def run(
     paths: list[Path], jobs: int = 2, force: bool = False, build: Path = BUILD
 ) -> list[Outcome]:
@@ -161,6 +188,7 @@ def run(
         else:
             todo.append(path)
     if todo:
+        warm_kernels()
         with ProcessPoolExecutor(max_workers=max(1, min(jobs, len(todo)))) as pool:
             for (outcome, notebook), path in zip(pool.map(execute, todo), todo, strict=True):
                 outcomes[path] = outcome

@@ -12,7 +12,18 @@ Conventions (fixed throughout):
 
 Every function accepts array-likes, broadcasts over leading axes like a ufunc
 and returns float64 arrays.  Bad input raises :class:`ValueError`.
-Importing this package imports numpy only.
+
+Each batch operation is one compiled loop (numba, see ``rotations._jit``); a single
+quaternion, vector or Euler triple given as a float64 array takes a shorter path to the same
+formula.  Conversions *to* a quaternion (``quaternion_from_*``) return the canonical one of
+``±q`` (``w >= 0``; for ``w == 0`` the first non-zero component positive); the algebra
+(products, inverses, normalisation, slerp) keeps the algebraic sign.
+
+Importing this package imports numpy and numba (with llvmlite; when scipy is installed,
+numba also loads parts of it: its version check and scipy.linalg's LAPACK bindings).  It
+loads the compiled kernels from numba's on-disk cache, or compiles them on the first import
+after a change (several seconds).  It never imports scipy.spatial, sympy, numpy-quaternion or
+a plotting library.
 """
 
 from ._euler import (

@@ -17,16 +17,14 @@ from numpy.typing import ArrayLike, NDArray
 
 from . import _kernels as K
 from ._matrix import ROTATION_ATOL, _mat, _shepperd
-from ._quaternion import _quat
-from ._validation import GimbalLockWarning, as_float_array, blocks, fix_block_norm, parse_seq
+from ._quaternion import _explain_quaternion, _quat, _rows
+from ._validation import GimbalLockWarning, as_float_array, check_finite, is_vector, parse_seq
 
 F64 = NDArray[np.float64]
 
 #: Default distance (radians) of the middle angle from its singular value
 #: (0 or π for proper Euler, ±π/2 for Tait-Bryan) treated as gimbal lock.
 LOCK_TOL = 1e-7
-
-_TAU = 2.0 * np.pi
 
 __all__ = [
     "LOCK_TOL",
@@ -41,58 +39,36 @@ def _levi(i: int, j: int, k: int) -> int:
     return (i - j) * (j - k) * (k - i) // 2
 
 
-def _angles(a: ArrayLike) -> F64:
-    return as_float_array(a, "angles", (3,), "Euler angle triple")
+def _angles(a: ArrayLike, finite: bool = True) -> F64:
+    return as_float_array(a, "angles", (3,), "Euler angle triple", finite)
 
 
-def _quat_from_euler_flat(ang: F64, seq: str) -> F64:
+#: Per sequence: the kernel arguments of both directions (parsed once per sequence).
+_PLANS: dict[str, tuple[tuple[int, ...], tuple[int, int, int, bool, bool]]] = {}
+
+
+def _plan(seq: object) -> tuple[tuple[int, ...], tuple[int, int, int, bool, bool]]:
+    """Kernel arguments for ``seq``: ``(e0, e1, e2, c0, c1, c2)`` and ``(i, j, k, sym, ext)``.
+
+    To a quaternion: intrinsic ``"ABC"`` multiplies ``q_A(a) q_B(b) q_C(c)``; extrinsic
+    ``"abc"`` multiplies ``q_c(c) q_b(b) q_a(a)`` (axes and angle columns in product order).
+    From a quaternion: the extrinsic axis order ``(i, j, k)`` of Bernardes & Viollet, ``k``
+    replaced by the remaining axis for a proper (symmetric) sequence.
+    """
+    plan = _PLANS.get(seq) if isinstance(seq, str) else None
+    if plan is not None:
+        return plan
     axes, intrinsic = parse_seq(seq)
     cols = [0, 1, 2]
-    if not intrinsic:  # extrinsic abc (α, β, γ) == intrinsic CBA (γ, β, α)
-        axes = axes[::-1]
-        cols = cols[::-1]
-    A, B, C = axes
-    ia, ib, ic = cols
-    K3 = 3 - A - B
-    eab = _levi(A, B, K3)
-    n = ang.shape[0]
-    out = np.empty((n, 4))
-    m = min(n, 8192)
-    # Preallocated: (k, 3) temporaries are too large for malloc's fast path.
-    hbuf, cbuf, sbuf = np.empty((m, 3)), np.empty((m, 3)), np.empty((m, 3))
-    for sl in blocks(n):
-        k = sl.stop - sl.start
-        half = np.multiply(ang[sl], 0.5, out=hbuf[:k])
-        c = np.cos(half, out=cbuf[:k])
-        s = np.sin(half, out=sbuf[:k])
-        c1, c2, c3 = c[:, ia], c[:, ib], c[:, ic]
-        s1, s2, s3 = s[:, ia], s[:, ib], s[:, ic]
-        # q12 = e_A(α) e_B(β) = (c1 c2, s1 c2 e_A + c1 s2 e_B + s1 s2 e_A x e_B)
-        w = c1 * c2
-        v: list[F64] = [w, w, w]
-        v[A] = s1 * c2
-        v[B] = c1 * s2
-        vk = s1 * s2
-        if eab < 0:
-            np.negative(vk, out=vk)
-        v[K3] = vk
-        # q = q12 e_C(γ) = (w c3 - v_C s3, w s3 e_C + c3 v + s3 v x e_C)
-        o = out[sl]
-        np.multiply(w, c3, out=o[:, 0])
-        o[:, 0] -= v[C] * s3
-        np.multiply(v[C], c3, out=o[:, 1 + C])
-        o[:, 1 + C] += w * s3
-        for i in range(3):
-            if i == C:
-                continue
-            j = 3 - i - C
-            oi = o[:, 1 + i]
-            np.multiply(v[i], c3, out=oi)
-            if _levi(i, j, C) > 0:
-                oi += v[j] * s3
-            else:
-                oi -= v[j] * s3
-    return out
+    to_q = (*axes, *cols) if intrinsic else (*axes[::-1], *cols[::-1])
+    i, j, k = axes if not intrinsic else axes[::-1]
+    symmetric = i == k
+    if symmetric:
+        k = 3 - i - j
+    plan = (to_q, (i, j, k, symmetric, not intrinsic))
+    assert isinstance(seq, str)
+    _PLANS[seq] = plan
+    return plan
 
 
 def quaternion_from_euler(angles: ArrayLike, seq: str) -> F64:
@@ -100,7 +76,8 @@ def quaternion_from_euler(angles: ArrayLike, seq: str) -> F64:
 
     Convention: ``seq`` as in scipy (uppercase intrinsic, lowercase extrinsic,
     angles ordered as the letters, radians); scalar-first Hamilton quaternion.
-    Intrinsic ``"ABC"``: ``q = q_A(a) q_B(b) q_C(c)``.
+    Intrinsic ``"ABC"``: ``q = ±q_A(a) q_B(b) q_C(c)``; extrinsic ``"abc"``:
+    ``q = ±q_c(c) q_b(b) q_a(a)``, the sign chosen so that ``w >= 0``.
 
     Parameters
     ----------
@@ -113,15 +90,26 @@ def quaternion_from_euler(angles: ArrayLike, seq: str) -> F64:
     Returns
     -------
     q : ndarray, shape (..., 4)
+        Unit quaternions, the canonical representative of ``±q`` (as
+        :func:`~rotations.quaternion_canonical`): ``w >= 0``, and when ``w == 0`` the first
+        non-zero component is positive.
 
     Raises
     ------
     ValueError
         Malformed sequence, NaN/inf, wrong trailing shape.
     """
-    parse_seq(seq)
-    a = _angles(angles)
-    return _quat_from_euler_flat(a.reshape(-1, 3), seq).reshape((*a.shape[:-1], 4))
+    to_q, _ = _plan(seq)
+    if is_vector(angles, 3):
+        out, bad = K.quaternion_from_euler_one(angles, *to_q)
+        if bad < 0:
+            return out
+    a = _angles(angles, finite=False)
+    flat = _rows(a, 1)
+    out, bad = K.quaternion_from_euler_rows(flat, *to_q)
+    if bad >= 0:
+        check_finite(a, "angles", "Euler angle triple")
+    return out.reshape((*a.shape[:-1], 4))
 
 
 def matrix_from_euler(angles: ArrayLike, seq: str) -> F64:
@@ -142,81 +130,13 @@ def matrix_from_euler(angles: ArrayLike, seq: str) -> F64:
     -------
     R : ndarray, shape (..., 3, 3)
     """
-    parse_seq(seq)
-    a = _angles(angles)
-    q = _quat_from_euler_flat(a.reshape(-1, 3), seq)
-    return K.matrix_from_quaternion(q).reshape((*a.shape[:-1], 3, 3))
-
-
-def _euler_from_quat_flat(q: F64, seq: str, lock_tol: float) -> tuple[F64, int]:
-    """Bernardes & Viollet (2022) extraction; returns angles and the lock count."""
-    axes, intrinsic = parse_seq(seq)
-    extrinsic = not intrinsic
-    i, j, k = axes if extrinsic else axes[::-1]
-    symmetric = i == k
-    if symmetric:
-        k = 3 - i - j
-    sign = _levi(i, j, k)
-    n = q.shape[0]
-    out = np.empty((n, 3))
-    first_col, third_col = (0, 2) if extrinsic else (2, 0)
-    nlock = 0
-    half_pi = 0.5 * np.pi
-    for sl in blocks(n):
-        qb = q[sl]
-        for attempt in range(2):
-            W, Qi, Qj, Qk = qb[:, 0], qb[:, 1 + i], qb[:, 1 + j], qb[:, 1 + k]
-            if symmetric:
-                a, b, c = W, Qi, Qj
-                d = Qk if sign > 0 else -Qk
-            else:
-                a = W - Qj
-                b = Qi + Qk if sign > 0 else Qi - Qk
-                c = Qj + W
-                d = Qk - Qi if sign > 0 else -Qk - Qi
-            ab2 = a * a
-            ab2 += b * b
-            cd2 = c * c
-            cd2 += d * d
-            if attempt == 0:
-                tot = ab2 + cd2
-                qb2, _ = fix_block_norm(qb, tot, sl.start, "q")
-                if qb2 is not qb:
-                    qb = qb2
-                    continue
-            break
-        hs = np.arctan2(b, a)
-        hd = np.arctan2(d, c)
-        np.sqrt(ab2, out=ab2)
-        np.sqrt(cd2, out=cd2)
-        mid = np.arctan2(cd2, ab2)
-        mid *= 2.0
-        first = hs - hd
-        third = np.add(hs, hd, out=hs)
-        lock = (mid <= lock_tol) | (mid >= np.pi - lock_tol)
-        if lock.any():
-            nlock += int(lock.sum())
-            case1 = mid <= lock_tol
-            hsum = 0.5 * (third + first)  # = half_sum (hs was overwritten)
-            L = np.where(case1, 2.0 * hsum, (-2.0 if extrinsic else 2.0) * hd)
-            if extrinsic:
-                first[lock] = L[lock]
-                third[lock] = 0.0
-            else:
-                third[lock] = L[lock]
-                first[lock] = 0.0
-        if not symmetric:
-            if sign < 0:
-                np.negative(third, out=third)
-            mid -= half_pi
-        o = out[sl]
-        for col, x in ((first_col, first), (third_col, third)):
-            r = np.multiply(x, 1.0 / _TAU)
-            np.round(r, out=r)
-            r *= _TAU
-            np.subtract(x, r, out=o[:, col])
-        o[:, 1] = mid
-    return out, nlock
+    to_q, _ = _plan(seq)
+    a = _angles(angles, finite=False)
+    q, bad = K.quaternion_from_euler_rows(_rows(a, 1), *to_q)
+    if bad >= 0:
+        check_finite(a, "angles", "Euler angle triple")
+    R, _ = K.matrix_from_quaternion_rows(q)
+    return R.reshape((*a.shape[:-1], 3, 3))
 
 
 def _warn_lock(nlock: int, n: int, lock_tol: float) -> None:
@@ -262,9 +182,12 @@ def euler_from_quaternion(q: ArrayLike, seq: str, *, lock_tol: float = LOCK_TOL)
     GimbalLockWarning
         Once per call if any rotation is at or near gimbal lock.
     """
-    parse_seq(seq)
-    qa = _quat(q)
-    out, nlock = _euler_from_quat_flat(qa.reshape(-1, 4), seq, lock_tol)
+    _, from_q = _plan(seq)
+    qa = _quat(q, finite=False)
+    flat = _rows(qa, 1)
+    out, nlock, bad = K.euler_from_quaternion_rows(flat, *from_q, float(lock_tol))
+    if bad >= 0:
+        _explain_quaternion(flat, "q", bad, given=qa)
     _warn_lock(nlock, out.shape[0], lock_tol)
     return out.reshape((*qa.shape[:-1], 3))
 
@@ -304,9 +227,9 @@ def euler_from_matrix(
     GimbalLockWarning
         Once per call if any rotation is at or near gimbal lock.
     """
-    parse_seq(seq)
-    Ra = _mat(R)
-    q = _shepperd(Ra.reshape(-1, 3, 3), validate, atol, "R")
-    out, nlock = _euler_from_quat_flat(q, seq, lock_tol)
+    _, from_q = _plan(seq)
+    Ra = _mat(R, finite=False)
+    q = _shepperd(_rows(Ra, 2), validate, atol, "R")
+    out, nlock, _ = K.euler_from_quaternion_rows(q, *from_q, float(lock_tol))
     _warn_lock(nlock, out.shape[0], lock_tol)
     return out.reshape((*Ra.shape[:-2], 3))

@@ -12,16 +12,31 @@ from numpy.typing import ArrayLike, NDArray
 from . import _kernels as K
 from ._euler import _angles, matrix_from_euler
 from ._matrix import _mat
-from ._quaternion import _quat, _scalar
-from ._validation import blocks, broadcast_flat, fix_block_norm
+from ._quaternion import _explain_quaternion, _pair, _quat, _scalar
+from ._validation import broadcast_flat, check_finite
 
 F64 = NDArray[np.float64]
 
 __all__ = ["euler_lerp", "matrix_lerp", "nlerp", "slerp"]
 
 
-def _t(t: ArrayLike) -> F64:
-    return _scalar(t, "t", "interpolation parameter")
+def _t(t: ArrayLike, finite: bool = True) -> F64:
+    return _scalar(t, "t", "interpolation parameter", finite)
+
+
+def _ends(q0: ArrayLike, q1: ArrayLike, t: ArrayLike) -> tuple[tuple[int, ...], list[F64]]:
+    a = _quat(q0, "q0", finite=False)
+    b = _quat(q1, "q1", finite=False)
+    ta = _t(t, finite=False)
+    return _pair([(a, 1, "q0"), (b, 1, "q1"), (ta, 0, "t")])
+
+
+def _explain_ends(q0: F64, q1: F64, t: F64, row: int) -> None:
+    check_finite(q0, "q0", "quaternion")
+    check_finite(q1, "q1", "quaternion")
+    check_finite(t, "t", "interpolation parameter")
+    _explain_quaternion(q0, "q0", row)
+    _explain_quaternion(q1, "q1", row)
 
 
 def slerp(q0: ArrayLike, q1: ArrayLike, t: ArrayLike) -> F64:
@@ -48,81 +63,15 @@ def slerp(q0: ArrayLike, q1: ArrayLike, t: ArrayLike) -> F64:
 
     Notes
     -----
-    The half-angle between ``q̂0`` and ``σq̂1`` (``σ = ±1``) is computed from the
-    chord, ``φ = 2 asin(|q̂0 - σq̂1| / 2)``, which stays accurate when ``q0 ≈ q1``;
-    for ``φ = 0`` the weights tend to ``1 - t`` and ``t``.
+    The angle ``Ω`` between ``q̂0`` and ``σq̂1`` (``σ = ±1``, the sign of ``q̂0·q̂1``) is
+    computed from the chord, ``Ω = 2 atan2(|q̂0 - σq̂1|, |q̂0 + σq̂1|)``, which stays accurate
+    when ``q0 ≈ q1``; for ``Ω = 0`` the weights tend to ``1 - t`` and ``t``. The result
+    keeps the algebraic sign of ``q̂0`` at ``t = 0`` (it is not made canonical).
     """
-    a = _quat(q0, "q0")
-    b = _quat(q1, "q1")
-    ta = _t(t)
-    shape, (af, bf, tf) = broadcast_flat([(a, 1, "q0"), (b, 1, "q1"), (ta, 0, "t")])
-    n = af.shape[0]
-    out = np.empty((n, 4))
-    # Only (k,)-sized temporaries (64 KiB): larger ones would go through mmap.
-    for sl in blocks(n):
-        qa = af[sl]
-        qb = bf[sl]
-        na2 = K.norm2_cols(qa)
-        qa, na2 = fix_block_norm(qa, na2, sl.start, "q0")
-        nb2 = K.norm2_cols(qb)
-        qb, nb2 = fix_block_norm(qb, nb2, sl.start, "q1")
-        tb = tf[sl]
-        a0, a1, a2, a3 = qa[:, 0], qa[:, 1], qa[:, 2], qa[:, 3]
-        b0, b1, b2, b3 = qb[:, 0], qb[:, 1], qb[:, 2], qb[:, 3]
-        tmp = a0 * b0
-        d = tmp.copy()
-        np.multiply(a1, b1, out=tmp)
-        d += tmp
-        np.multiply(a2, b2, out=tmp)
-        d += tmp
-        np.multiply(a3, b3, out=tmp)
-        d += tmp
-        ra = np.sqrt(na2, out=na2)
-        np.divide(1.0, ra, out=ra)
-        rb = np.sqrt(nb2, out=nb2)
-        np.divide(1.0, rb, out=rb)
-        np.copysign(rb, d, out=rb)  # rb = sigma / |q1|
-        # chord^2 = |q0/|q0| - sigma q1/|q1||^2
-        c2 = d
-        c2.fill(0.0)
-        e = np.empty_like(tmp)
-        for ai, bi in ((a0, b0), (a1, b1), (a2, b2), (a3, b3)):
-            np.multiply(ai, ra, out=e)
-            np.multiply(bi, rb, out=tmp)
-            e -= tmp
-            e *= e
-            c2 += e
-        half_chord = np.sqrt(c2, out=c2)
-        half_chord *= 0.5
-        np.minimum(half_chord, 1.0, out=half_chord)
-        phi = np.arcsin(half_chord)
-        phi *= 2.0
-        # sin(phi) = 2 sin(phi/2) cos(phi/2)
-        sphi = np.multiply(half_chord, half_chord, out=e)
-        np.subtract(1.0, sphi, out=sphi)
-        np.sqrt(sphi, out=sphi)
-        sphi *= half_chord
-        sphi *= 2.0
-        w1 = np.multiply(tb, phi, out=tmp)
-        w0 = np.subtract(phi, w1, out=phi)
-        np.sin(w1, out=w1)
-        np.sin(w0, out=w0)
-        zero = sphi == 0.0
-        if zero.any():
-            sphi[zero] = 1.0
-            w0[zero] = 1.0 - tb[zero]
-            w1[zero] = tb[zero]
-        inv = np.divide(1.0, sphi, out=sphi)
-        w0 *= inv
-        w1 *= inv
-        w0 *= ra  # weight of the raw q0
-        w1 *= rb  # weight of the raw q1 (with sign)
-        o = out[sl]
-        for col, (ai, bi) in enumerate(((a0, b0), (a1, b1), (a2, b2), (a3, b3))):
-            oc = o[:, col]
-            np.multiply(ai, w0, out=oc)
-            np.multiply(bi, w1, out=inv)
-            oc += inv
+    shape, (af, bf, tf) = _ends(q0, q1, t)
+    out, bad = K.slerp_rows(af, bf, tf)
+    if bad >= 0:
+        _explain_ends(af, bf, tf, bad)
     return out.reshape((*shape, 4))
 
 
@@ -149,15 +98,17 @@ def nlerp(q0: ArrayLike, q1: ArrayLike, t: ArrayLike) -> F64:
     ValueError
         If the blend is the zero quaternion (only for ``t`` outside ``[0, 1]``).
     """
-    a = _quat(q0, "q0")
-    b = _quat(q1, "q1")
-    ta = _t(t)
-    shape, (af, bf, tf) = broadcast_flat([(a, 1, "q0"), (b, 1, "q1"), (ta, 0, "t")])
-    ua = K.normalize(af, "q0")
-    ub = K.normalize(bf, "q1")
-    sigma = np.where(np.einsum("ij,ij->i", ua, ub) < 0, -1.0, 1.0)
-    blend = ua * (1.0 - tf)[:, None] + ub * (sigma * tf)[:, None]
-    return K.normalize(blend, "nlerp(q0, q1, t)", "interpolated quaternion").reshape((*shape, 4))
+    shape, (af, bf, tf) = _ends(q0, q1, t)
+    out, bad, kind = K.nlerp_rows(af, bf, tf)
+    if bad >= 0:
+        _explain_ends(af, bf, tf, bad)
+        if kind == 1:
+            raise ValueError(
+                "nlerp(q0, q1, t): interpolated quaternion must be non-zero (zero has no "
+                "inverse and is no rotation), got a zero interpolated quaternion (norm 0) at "
+                f"flattened index {bad}"
+            )
+    return out.reshape((*shape, 4))
 
 
 def matrix_lerp(R0: ArrayLike, R1: ArrayLike, t: ArrayLike) -> F64:

@@ -1,34 +1,775 @@
-"""Column-wise block kernels on flattened, already validated arrays.
+"""Compiled kernels: one loop per job, whose body is the formula as it reads.
 
-Each kernel takes arrays flattened to ``(n, ...)`` and processes them in
-blocks of :data:`~rotations._validation.BLOCK` rows so that the strided column
-views stay in cache.  Quaternions are scalar-first ``(w, x, y, z)``.
+Every kernel takes C-contiguous float64 arrays flattened to ``(n, ...)`` rows and returns its
+result with ``bad``, the index of the first row it could not use (``-1`` when every row was
+fine): a zero or non-finite quaternion or axis, a non-finite input, a matrix that is not a
+rotation, or a result that overflowed. The kernels never raise; the public functions turn
+``bad >= 0`` into a ``ValueError`` naming what was expected and what came (the finiteness
+checks are thereby fused into the loops, at no extra pass over memory). Inputs of the
+"pairing" kernels may have one row or ``n`` rows: a single row is used for every ``i`` (the
+common broadcast of one rotation against many), without copying it.
+
+Quaternions are Hamilton, scalar-first ``(w, x, y, z)``; rotations are active, on column
+vectors. Every kernel has exactly one signature, compiled when the module is imported (or
+loaded from numba's on-disk cache; see :mod:`rotations._jit`).
+
+The module ends with the array-level helpers of the earlier numpy core (``multiply``,
+``normalize``, ``rotate``, ``matrix_from_quaternion``, ``norm2_cols``, ``robust_norm``), kept
+with their signatures for the modules that use them.
 """
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
+from numba import types as nt
 from numpy.typing import NDArray
 
-from ._validation import blocks, fix_block_norm
+from ._jit import kernel
+from ._validation import NORM2_HI, NORM2_LO, check_finite, raise_zero
 
 F64 = NDArray[np.float64]
+
+INF = math.inf
+PI = math.pi
+HALF_PI = 0.5 * math.pi
+TAU = 2.0 * math.pi
+INV_TAU = 1.0 / TAU
+
+# numba types of the signatures. Inputs are declared read-only: a writable array converts
+# to that type, so read-only inputs (broadcast views, say) need no second compilation.
+S = nt.float64
+I = nt.int64  # noqa: E741
+B = nt.boolean
+F4 = nt.UniTuple(S, 4)
+F5 = nt.UniTuple(S, 5)
+F9 = nt.UniTuple(S, 9)
+A1 = nt.Array(S, 1, "C", readonly=True)  # rows of scalars
+A2 = nt.Array(S, 2, "C", readonly=True)  # rows of vectors
+A3 = nt.Array(S, 3, "C", readonly=True)  # rows of matrices
+V1 = nt.Array(S, 1, "A", readonly=True)  # a single row, any stride
+O1 = nt.Array(S, 1, "C")  # outputs
+O2 = nt.Array(S, 2, "C")
+O3 = nt.Array(S, 3, "C")
+
+
+# --------------------------------------------------------------------------------------------
+# Scalar building blocks (inlined into the loops by LLVM)
+# --------------------------------------------------------------------------------------------
+
+# Cephes' arctangent (S. L. Moshier): a rational approximation on [0, 0.66] after reduction
+# by tan(pi/8) and tan(3 pi/8); peak relative error ~2e-16 (2 ulp against numpy's arctan2 on
+# 10^6 random pairs). libm's atan2 costs ~10x as much and is not inlined.
+_MOREBITS = 6.123233995736765886130e-17
+_P0, _P1, _P2, _P3, _P4 = (
+    -8.750608600031904122785e-1,
+    -1.615753718733365076637e1,
+    -7.500855792314704667340e1,
+    -1.228866684490136173410e2,
+    -6.485021904942025371773e1,
+)
+_Q0, _Q1, _Q2, _Q3, _Q4 = (
+    2.485846490142306297962e1,
+    1.650270098316988542046e2,
+    4.328810604912902668951e2,
+    4.853903996359136964868e2,
+    1.945506571482613964425e2,
+)
+
+
+@kernel(S(S, S))
+def atan2(y: float, x: float) -> float:
+    """``atan2(y, x)`` for finite input, with the signed-zero and quadrant rules of C99."""
+    ax = abs(x)
+    ay = abs(y)
+    swap = ay > ax
+    if swap:
+        t = ax / ay
+    elif ax == 0.0:
+        t = 0.0
+    else:
+        t = ay / ax
+    # atan(t) for t in [0, 1]
+    if t > 0.66:
+        u = (t - 1.0) / (t + 1.0)
+        off = 0.25 * PI
+        extra = 0.5 * _MOREBITS
+    else:
+        u = t
+        off = 0.0
+        extra = 0.0
+    z = u * u
+    num = (((_P0 * z + _P1) * z + _P2) * z + _P3) * z + _P4
+    den = ((((z + _Q0) * z + _Q1) * z + _Q2) * z + _Q3) * z + _Q4
+    r = off + (u + u * (z * num / den) + extra)
+    if swap:
+        r = (HALF_PI - r) + _MOREBITS
+    if x < 0.0 or (x == 0.0 and math.copysign(1.0, x) < 0.0):
+        r = PI - r
+    return math.copysign(r, y)
+
+
+@kernel(F4(S, S, S, S, S, S, S, S))
+def hamilton(w0, x0, y0, z0, w1, x1, y1, z1):  # type: ignore[no-untyped-def]
+    """Hamilton product ``(w0, x0, y0, z0) (w1, x1, y1, z1)``."""
+    return (
+        w0 * w1 - x0 * x1 - y0 * y1 - z0 * z1,
+        w0 * x1 + x0 * w1 + y0 * z1 - z0 * y1,
+        w0 * y1 - x0 * z1 + y0 * w1 + z0 * x1,
+        w0 * z1 + x0 * y1 - y0 * x1 + z0 * w1,
+    )
+
+
+@kernel(F4(S, S, S, S))
+def canonical(w, x, y, z):  # type: ignore[no-untyped-def]
+    """The one of ``±q`` with ``w > 0``, or, when ``w == 0``, its first non-zero entry > 0."""
+    if w > 0.0:
+        return w, x, y, z
+    if w < 0.0 or x < 0.0 or (x == 0.0 and (y < 0.0 or (y == 0.0 and z < 0.0))):
+        # 0.0 - a negates a, and turns -0.0 into 0.0
+        return 0.0 - w, 0.0 - x, 0.0 - y, 0.0 - z
+    return 0.0 - w, x, y, z
+
+
+@kernel(F5(S, S, S, S))
+def scaled4(w, x, y, z):  # type: ignore[no-untyped-def]
+    """``(w, x, y, z, |q|^2)``, first divided by the largest ``|entry|`` if ``|q|^2`` would
+    underflow or overflow; ``|q|^2 = -1`` flags a zero or non-finite quaternion."""
+    n2 = w * w + x * x + y * y + z * z
+    if NORM2_LO < n2 < NORM2_HI:
+        return w, x, y, z, n2
+    m = max(max(abs(w), abs(x)), max(abs(y), abs(z)))
+    if n2 != n2 or not (0.0 < m < INF):
+        return w, x, y, z, -1.0
+    w, x, y, z = w / m, x / m, y / m, z / m
+    return w, x, y, z, w * w + x * x + y * y + z * z
+
+
+@kernel(S(S, S, S))
+def norm3(x, y, z):  # type: ignore[no-untyped-def]
+    """``|(x, y, z)|`` without underflow or overflow of the squares (NaN or inf if non-finite)."""
+    n2 = x * x + y * y + z * z
+    if NORM2_LO < n2 < NORM2_HI:
+        return math.sqrt(n2)
+    m = max(max(abs(x), abs(y)), abs(z))
+    if n2 != n2 or not (0.0 < m < INF):
+        return n2 if n2 != n2 else (0.0 if m == 0.0 else INF)
+    x, y, z = x / m, y / m, z / m
+    return m * math.sqrt(x * x + y * y + z * z)
+
+
+@kernel(F9(S, S, S, S, S))
+def matrix_entries(w, x, y, z, n2):  # type: ignore[no-untyped-def]
+    """Row-major entries of the rotation matrix of ``q`` with ``|q|^2 = n2 > 0``."""
+    s = 2.0 / n2
+    xs, ys, zs = x * s, y * s, z * s
+    xx, yy, zz = x * xs, y * ys, z * zs
+    xy, xz, yz = x * ys, x * zs, y * zs
+    wx, wy, wz = w * xs, w * ys, w * zs
+    return (
+        1.0 - (yy + zz), xy - wz, xz + wy,
+        xy + wz, 1.0 - (xx + zz), yz - wx,
+        xz - wy, yz + wx, 1.0 - (xx + yy),
+    )  # fmt: skip
+
+
+@kernel(F4(S, S, S, S, S, S, S))
+def rotated(w, x, y, z, vx, vy, vz):  # type: ignore[no-untyped-def]
+    """``q v q^-1`` for a unit ``q``: ``t = 2 u x v``, ``v' = v + w t + u x t`` (``u = (x, y, z)``).
+
+    Returns ``(v'x, v'y, v'z, check)`` with ``check == 0`` exactly when ``v'`` is finite.
+    """
+    tx = 2.0 * (y * vz - z * vy)
+    ty = 2.0 * (z * vx - x * vz)
+    tz = 2.0 * (x * vy - y * vx)
+    ox = vx + w * tx + (y * tz - z * ty)
+    oy = vy + w * ty + (z * tx - x * tz)
+    oz = vz + w * tz + (x * ty - y * tx)
+    return ox, oy, oz, (ox - ox) + (oy - oy) + (oz - oz)
+
+
+@kernel(F4(S, S, S, S, S, S, S, S, S))
+def shepperd(r00, r01, r02, r10, r11, r12, r20, r21, r22):  # type: ignore[no-untyped-def]
+    """Unit quaternion (canonical sign) of a rotation matrix, Shepperd (1978).
+
+    The symmetric matrix ``4 q q^T`` has diagonal ``1 + tr``, ``1 + 2 r_ii - tr`` and
+    off-diagonal sums and differences of ``R``; its row with the largest diagonal entry is
+    ``4 q_i q``, far from zero for every rotation, and is normalised.
+    """
+    k0 = 1.0 + r00 + r11 + r22
+    k1 = 1.0 + r00 - r11 - r22
+    k2 = 1.0 - r00 + r11 - r22
+    k3 = 1.0 - r00 - r11 + r22
+    if k0 >= k1 and k0 >= k2 and k0 >= k3:
+        w, x, y, z = k0, r21 - r12, r02 - r20, r10 - r01
+    elif k1 >= k2 and k1 >= k3:
+        w, x, y, z = r21 - r12, k1, r01 + r10, r02 + r20
+    elif k2 >= k3:
+        w, x, y, z = r02 - r20, r01 + r10, k2, r12 + r21
+    else:
+        w, x, y, z = r10 - r01, r02 + r20, r12 + r21, k3
+    f = 1.0 / math.sqrt(w * w + x * x + y * y + z * z)
+    return canonical(w * f, x * f, y * f, z * f)
+
+
+@kernel(F4(I, S))
+def elementary(axis, angle):  # type: ignore[no-untyped-def]
+    """Quaternion ``(cos(θ/2), sin(θ/2) e_axis)`` of a turn about coordinate axis 0, 1 or 2."""
+    c = math.cos(0.5 * angle)
+    s = math.sin(0.5 * angle)
+    return c, s if axis == 0 else 0.0, s if axis == 1 else 0.0, s if axis == 2 else 0.0
+
+
+@kernel(I(I, I, I))
+def rows3(a, b, c):  # type: ignore[no-untyped-def]
+    """Broadcast length of three operands that have one row or ``n`` rows each."""
+    return 0 if min(min(a, b), c) == 0 else max(max(a, b), c)
+
+
+# --------------------------------------------------------------------------------------------
+# Quaternion algebra
+# --------------------------------------------------------------------------------------------
+
+
+@kernel(nt.Tuple((O2, I))(A2, A2))
+def multiply_rows(p, q):  # type: ignore[no-untyped-def]
+    """Hamilton products ``p[i] q[i]``; ``bad`` is the first row with a non-finite entry."""
+    n = 0 if min(p.shape[0], q.shape[0]) == 0 else max(p.shape[0], q.shape[0])
+    sp = 1 if p.shape[0] > 1 else 0
+    sq = 1 if q.shape[0] > 1 else 0
+    out = np.empty((n, 4))
+    for i in range(n):
+        a, b = i * sp, i * sq
+        w, x, y, z = hamilton(
+            p[a, 0], p[a, 1], p[a, 2], p[a, 3], q[b, 0], q[b, 1], q[b, 2], q[b, 3]
+        )
+        out[i, 0] = w
+        out[i, 1] = x
+        out[i, 2] = y
+        out[i, 3] = z
+        # x - x is 0 for finite x, NaN otherwise; a non-finite factor always leaves a
+        # non-finite entry in the product, so this checks the inputs too
+        if (w - w) + (x - x) + (y - y) + (z - z) != 0.0:
+            return out, i
+    return out, -1
+
+
+@kernel(nt.Tuple((O1, I))(V1, V1))
+def multiply_one(p, q):  # type: ignore[no-untyped-def]
+    """The product of two single quaternions (the same formula as :func:`multiply_rows`)."""
+    out = np.empty(4)
+    w, x, y, z = hamilton(p[0], p[1], p[2], p[3], q[0], q[1], q[2], q[3])
+    out[0] = w
+    out[1] = x
+    out[2] = y
+    out[3] = z
+    return out, 0 if (w - w) + (x - x) + (y - y) + (z - z) != 0.0 else -1
+
+
+@kernel(nt.Tuple((O2, I))(A2))
+def normalize_rows(v):  # type: ignore[no-untyped-def]
+    """``v[i] / |v[i]|`` for rows of any width; ``bad``: first zero or non-finite row."""
+    n, m = v.shape
+    out = np.empty((n, m))
+    for i in range(n):
+        n2 = 0.0
+        for j in range(m):
+            n2 += v[i, j] * v[i, j]
+        if NORM2_LO < n2 < NORM2_HI:
+            f = 1.0 / math.sqrt(n2)
+        else:
+            big = 0.0
+            for j in range(m):
+                big = max(big, abs(v[i, j]))
+            if n2 != n2 or not (0.0 < big < INF):
+                return out, i
+            n2 = 0.0
+            for j in range(m):
+                n2 += (v[i, j] / big) ** 2
+            f = 1.0 / (math.sqrt(n2) * big)
+        for j in range(m):
+            out[i, j] = v[i, j] * f
+    return out, -1
+
+
+@kernel(nt.Tuple((O2, I))(A2))
+def inverse_rows(q):  # type: ignore[no-untyped-def]
+    """``q^-1 = conj(q) / |q|^2`` (for rescaled rows ``conj(q/m) / (|q/m|^2 m)``)."""
+    n = q.shape[0]
+    out = np.empty((n, 4))
+    for i in range(n):
+        w, x, y, z = q[i, 0], q[i, 1], q[i, 2], q[i, 3]
+        n2 = w * w + x * x + y * y + z * z
+        if not (NORM2_LO < n2 < NORM2_HI):
+            m = max(max(abs(w), abs(x)), max(abs(y), abs(z)))
+            if n2 != n2 or not (0.0 < m < INF):
+                return out, i
+            w, x, y, z = w / m, x / m, y / m, z / m
+            n2 = (w * w + x * x + y * y + z * z) * m
+        out[i, 0] = w / n2
+        out[i, 1] = -x / n2
+        out[i, 2] = -y / n2
+        out[i, 3] = -z / n2
+    return out, -1
+
+
+# --------------------------------------------------------------------------------------------
+# Rotating vectors
+# --------------------------------------------------------------------------------------------
+
+
+@kernel(nt.Tuple((O2, I))(V1, A2))
+def rotate_by_one(q, v):  # type: ignore[no-untyped-def]
+    """``R(q) v[i]`` for one quaternion and many vectors: the matrix once, then ``R v``.
+
+    ``bad == -2``: ``q`` is zero or non-finite; ``bad = i``: ``R v[i]`` is not finite.
+    """
+    n = v.shape[0]
+    out = np.empty((n, 3))
+    w, x, y, z, n2 = scaled4(q[0], q[1], q[2], q[3])
+    if n2 < 0.0:
+        return out, -2
+    r00, r01, r02, r10, r11, r12, r20, r21, r22 = matrix_entries(w, x, y, z, n2)
+    for i in range(n):
+        vx, vy, vz = v[i, 0], v[i, 1], v[i, 2]
+        ox = r00 * vx + r01 * vy + r02 * vz
+        oy = r10 * vx + r11 * vy + r12 * vz
+        oz = r20 * vx + r21 * vy + r22 * vz
+        out[i, 0] = ox
+        out[i, 1] = oy
+        out[i, 2] = oz
+        if (ox - ox) + (oy - oy) + (oz - oz) != 0.0:
+            return out, i
+    return out, -1
+
+
+@kernel(nt.Tuple((O2, I))(A2, A2))
+def rotate_rows(q, v):  # type: ignore[no-untyped-def]
+    """``q[i] v[i] q[i]^-1``, one rotation per vector (either side may have one row)."""
+    n = 0 if min(q.shape[0], v.shape[0]) == 0 else max(q.shape[0], v.shape[0])
+    sq = 1 if q.shape[0] > 1 else 0
+    sv = 1 if v.shape[0] > 1 else 0
+    out = np.empty((n, 3))
+    for i in range(n):
+        a, b = i * sq, i * sv
+        w, x, y, z, n2 = scaled4(q[a, 0], q[a, 1], q[a, 2], q[a, 3])
+        if n2 < 0.0:
+            return out, i
+        f = 1.0 / math.sqrt(n2)
+        ox, oy, oz, check = rotated(w * f, x * f, y * f, z * f, v[b, 0], v[b, 1], v[b, 2])
+        out[i, 0] = ox
+        out[i, 1] = oy
+        out[i, 2] = oz
+        if check != 0.0:
+            return out, i
+    return out, -1
+
+
+@kernel(nt.Tuple((O1, I))(V1, V1))
+def rotate_one(q, v):  # type: ignore[no-untyped-def]
+    """One vector by one quaternion (the formula of :func:`rotate_rows`)."""
+    out = np.empty(3)
+    w, x, y, z, n2 = scaled4(q[0], q[1], q[2], q[3])
+    if n2 < 0.0:
+        return out, 0
+    f = 1.0 / math.sqrt(n2)
+    ox, oy, oz, check = rotated(w * f, x * f, y * f, z * f, v[0], v[1], v[2])
+    out[0] = ox
+    out[1] = oy
+    out[2] = oz
+    return out, 0 if check != 0.0 else -1
+
+
+# --------------------------------------------------------------------------------------------
+# Quaternion <-> matrix
+# --------------------------------------------------------------------------------------------
+
+
+@kernel(nt.Tuple((O3, I))(A2))
+def matrix_from_quaternion_rows(q):  # type: ignore[no-untyped-def]
+    """``R(q[i])``; ``bad``: first zero or non-finite quaternion."""
+    n = q.shape[0]
+    out = np.empty((n, 3, 3))
+    for i in range(n):
+        w, x, y, z, n2 = scaled4(q[i, 0], q[i, 1], q[i, 2], q[i, 3])
+        if n2 < 0.0:
+            return out, i
+        r00, r01, r02, r10, r11, r12, r20, r21, r22 = matrix_entries(w, x, y, z, n2)
+        out[i, 0, 0] = r00
+        out[i, 0, 1] = r01
+        out[i, 0, 2] = r02
+        out[i, 1, 0] = r10
+        out[i, 1, 1] = r11
+        out[i, 1, 2] = r12
+        out[i, 2, 0] = r20
+        out[i, 2, 1] = r21
+        out[i, 2, 2] = r22
+    return out, -1
+
+
+@kernel(nt.Tuple((O2, I))(V1))
+def matrix_from_quaternion_one(q):  # type: ignore[no-untyped-def]
+    """``R(q)`` of a single quaternion."""
+    out = np.empty((3, 3))
+    w, x, y, z, n2 = scaled4(q[0], q[1], q[2], q[3])
+    if n2 < 0.0:
+        return out, 0
+    r00, r01, r02, r10, r11, r12, r20, r21, r22 = matrix_entries(w, x, y, z, n2)
+    out[0, 0] = r00
+    out[0, 1] = r01
+    out[0, 2] = r02
+    out[1, 0] = r10
+    out[1, 1] = r11
+    out[1, 2] = r12
+    out[2, 0] = r20
+    out[2, 1] = r21
+    out[2, 2] = r22
+    return out, -1
+
+
+@kernel(nt.Tuple((O2, I))(A3, B, S))
+def quaternion_from_matrix_rows(R, validate, atol):  # type: ignore[no-untyped-def]
+    """Shepperd quaternions of ``R[i]``, each first checked to be a rotation if ``validate``.
+
+    The check: every entry of ``R^T R - I`` within ``atol`` and ``det R > 0`` (NaN fails it);
+    without it, ``bad`` is the first row whose result is not finite.
+    """
+    n = R.shape[0]
+    out = np.empty((n, 4))
+    for i in range(n):
+        r00, r01, r02 = R[i, 0, 0], R[i, 0, 1], R[i, 0, 2]
+        r10, r11, r12 = R[i, 1, 0], R[i, 1, 1], R[i, 1, 2]
+        r20, r21, r22 = R[i, 2, 0], R[i, 2, 1], R[i, 2, 2]
+        if validate:
+            # columns c_j: |c_j|^2 = 1 and c_j . c_k = 0
+            err = abs(r00 * r00 + r10 * r10 + r20 * r20 - 1.0)
+            err = max(err, abs(r01 * r01 + r11 * r11 + r21 * r21 - 1.0))
+            err = max(err, abs(r02 * r02 + r12 * r12 + r22 * r22 - 1.0))
+            err = max(err, abs(r00 * r01 + r10 * r11 + r20 * r21))
+            err = max(err, abs(r00 * r02 + r10 * r12 + r20 * r22))
+            err = max(err, abs(r01 * r02 + r11 * r12 + r21 * r22))
+            det = (
+                r00 * (r11 * r22 - r12 * r21)
+                - r01 * (r10 * r22 - r12 * r20)
+                + r02 * (r10 * r21 - r11 * r20)
+            )
+            if not (err <= atol and det > 0.0):
+                return out, i
+        w, x, y, z = shepperd(r00, r01, r02, r10, r11, r12, r20, r21, r22)
+        out[i, 0] = w
+        out[i, 1] = x
+        out[i, 2] = y
+        out[i, 3] = z
+        if (w - w) + (x - x) + (y - y) + (z - z) != 0.0:
+            return out, i
+    return out, -1
+
+
+# --------------------------------------------------------------------------------------------
+# Axis-angle and rotation vector
+# --------------------------------------------------------------------------------------------
+
+
+@kernel(nt.Tuple((O2, I))(A2, A1))
+def quaternion_from_axis_angle_rows(axis, angle):  # type: ignore[no-untyped-def]
+    """``(cos(θ/2), sin(θ/2) n/|n|)``, canonical sign; ``bad``: zero/non-finite axis or angle."""
+    n = 0 if min(axis.shape[0], angle.shape[0]) == 0 else max(axis.shape[0], angle.shape[0])
+    sa = 1 if axis.shape[0] > 1 else 0
+    st = 1 if angle.shape[0] > 1 else 0
+    out = np.empty((n, 4))
+    for i in range(n):
+        a = i * sa
+        nx, ny, nz = axis[a, 0], axis[a, 1], axis[a, 2]
+        length = norm3(nx, ny, nz)
+        if not (0.0 < length < INF):
+            return out, i
+        half = 0.5 * angle[i * st]
+        s = math.sin(half) / length
+        w, x, y, z = canonical(math.cos(half), s * nx, s * ny, s * nz)
+        out[i, 0] = w
+        out[i, 1] = x
+        out[i, 2] = y
+        out[i, 3] = z
+        if w - w != 0.0:  # a non-finite angle
+            return out, i
+    return out, -1
+
+
+@kernel(nt.Tuple((O2, O1, I))(A2))
+def axis_angle_from_quaternion_rows(q):  # type: ignore[no-untyped-def]
+    """Unit axis and angle ``2 atan2(|v|, w)`` in ``[0, π]`` (axis ``e_x`` for angle 0)."""
+    n = q.shape[0]
+    axis = np.empty((n, 3))
+    angle = np.empty(n)
+    for i in range(n):
+        w, x, y, z, n2 = scaled4(q[i, 0], q[i, 1], q[i, 2], q[i, 3])
+        if n2 < 0.0:
+            return axis, angle, i
+        f = 1.0 / math.sqrt(n2)
+        w, x, y, z = canonical(w * f, x * f, y * f, z * f)
+        s = norm3(x, y, z)
+        angle[i] = 2.0 * atan2(s, w)
+        if s > 0.0:
+            axis[i, 0] = x / s
+            axis[i, 1] = y / s
+            axis[i, 2] = z / s
+        else:
+            axis[i, 0] = 1.0
+            axis[i, 1] = 0.0
+            axis[i, 2] = 0.0
+    return axis, angle, -1
+
+
+@kernel(nt.Tuple((O2, I))(A2))
+def quaternion_from_rotation_vector_rows(r):  # type: ignore[no-untyped-def]
+    """``(cos(θ/2), sin(θ/2)/θ r)`` with ``θ = |r|`` (Taylor series below 1e-4), canonical."""
+    n = r.shape[0]
+    out = np.empty((n, 4))
+    for i in range(n):
+        rx, ry, rz = r[i, 0], r[i, 1], r[i, 2]
+        theta = norm3(rx, ry, rz)
+        if not theta < INF:  # NaN or inf
+            return out, i
+        half = 0.5 * theta
+        if theta < 1e-4:
+            t2 = theta * theta
+            f = 0.5 - t2 / 48.0 + t2 * t2 / 3840.0
+        else:
+            f = math.sin(half) / theta
+        w, x, y, z = canonical(math.cos(half), f * rx, f * ry, f * rz)
+        out[i, 0] = w
+        out[i, 1] = x
+        out[i, 2] = y
+        out[i, 3] = z
+    return out, -1
+
+
+@kernel(nt.Tuple((O2, I))(A2))
+def rotation_vector_from_quaternion_rows(q):  # type: ignore[no-untyped-def]
+    """``θ v/|v|`` with ``θ = 2 atan2(|v|, w)`` in ``[0, π]`` (series for ``|v| < 1e-6``)."""
+    n = q.shape[0]
+    out = np.empty((n, 3))
+    for i in range(n):
+        w, x, y, z, n2 = scaled4(q[i, 0], q[i, 1], q[i, 2], q[i, 3])
+        if n2 < 0.0:
+            return out, i
+        f = 1.0 / math.sqrt(n2)
+        w, x, y, z = canonical(w * f, x * f, y * f, z * f)
+        s = norm3(x, y, z)
+        if s < 1e-6:  # then w >= sqrt(1 - 1e-12), so 2/w is safe
+            g = 2.0 / w * (1.0 - (s * s) / (3.0 * w * w))
+        else:
+            g = 2.0 * atan2(s, w) / s
+        out[i, 0] = g * x
+        out[i, 1] = g * y
+        out[i, 2] = g * z
+    return out, -1
+
+
+# --------------------------------------------------------------------------------------------
+# Euler angles: every sequence through the same two loops
+# --------------------------------------------------------------------------------------------
+
+
+@kernel(nt.Tuple((O2, I))(A2, I, I, I, I, I, I))
+def quaternion_from_euler_rows(ang, e0, e1, e2, c0, c1, c2):  # type: ignore[no-untyped-def]
+    """``q = q_e0(θ_c0) q_e1(θ_c1) q_e2(θ_c2)``: three elementary turns, multiplied.
+
+    Intrinsic ``"ABC"`` with angles ``(a, b, c)`` is ``q_A(a) q_B(b) q_C(c)``; extrinsic
+    ``"abc"`` is ``q_c(c) q_b(b) q_a(a)``; the caller passes the axes ``e`` and the angle
+    columns ``c`` in product order. The result has the canonical sign.
+    """
+    n = ang.shape[0]
+    out = np.empty((n, 4))
+    for i in range(n):
+        aw, ax, ay, az = elementary(e0, ang[i, c0])
+        bw, bx, by, bz = elementary(e1, ang[i, c1])
+        cw, cx, cy, cz = elementary(e2, ang[i, c2])
+        w, x, y, z = hamilton(aw, ax, ay, az, bw, bx, by, bz)
+        w, x, y, z = hamilton(w, x, y, z, cw, cx, cy, cz)
+        w, x, y, z = canonical(w, x, y, z)
+        out[i, 0] = w
+        out[i, 1] = x
+        out[i, 2] = y
+        out[i, 3] = z
+        if w - w != 0.0:  # a non-finite angle
+            return out, i
+    return out, -1
+
+
+@kernel(nt.Tuple((O1, I))(V1, I, I, I, I, I, I))
+def quaternion_from_euler_one(ang, e0, e1, e2, c0, c1, c2):  # type: ignore[no-untyped-def]
+    """One triple (the formula of :func:`quaternion_from_euler_rows`)."""
+    out = np.empty(4)
+    aw, ax, ay, az = elementary(e0, ang[c0])
+    bw, bx, by, bz = elementary(e1, ang[c1])
+    cw, cx, cy, cz = elementary(e2, ang[c2])
+    w, x, y, z = hamilton(aw, ax, ay, az, bw, bx, by, bz)
+    w, x, y, z = hamilton(w, x, y, z, cw, cx, cy, cz)
+    w, x, y, z = canonical(w, x, y, z)
+    out[0] = w
+    out[1] = x
+    out[2] = y
+    out[3] = z
+    return out, 0 if w - w != 0.0 else -1
+
+
+@kernel(nt.Tuple((O2, I, I))(A2, I, I, I, B, B, S))
+def euler_from_quaternion_rows(q, i, j, k, symmetric, extrinsic, lock_tol):  # type: ignore[no-untyped-def]
+    """Euler angles by Bernardes & Viollet (2022), the method of scipy.
+
+    ``(i, j, k)`` are the extrinsic axis order (``k`` the third axis for a proper sequence).
+    With ``(a, b, c, d)`` the permuted (for Tait-Bryan, also rotated) quaternion, the middle
+    angle is ``2 atan2(|(c, d)|, |(a, b)|)`` and the outer ones ``θ+ ∓ θ-`` with
+    ``θ+ = atan2(b, a)``, ``θ- = atan2(d, c)``. At gimbal lock (middle angle within
+    ``lock_tol`` of 0 or π) the third angle is 0 and the first carries the rotation.
+    Returns the angles, the number of locked rows, and ``bad``.
+    """
+    n = q.shape[0]
+    out = np.empty((n, 3))
+    sign = (i - j) * (j - k) * (k - i) // 2
+    first_col = 0 if extrinsic else 2
+    third_col = 2 if extrinsic else 0
+    nlock = 0
+    for r in range(n):
+        w, x, y, z, n2 = scaled4(q[r, 0], q[r, 1], q[r, 2], q[r, 3])
+        if n2 < 0.0:
+            return out, nlock, r
+        qi = x if i == 0 else (y if i == 1 else z)
+        qj = x if j == 0 else (y if j == 1 else z)
+        qk = x if k == 0 else (y if k == 1 else z)
+        if symmetric:
+            a, b, c, d = w, qi, qj, qk * sign
+        else:
+            a, b, c, d = w - qj, qi + qk * sign, qj + w, qk * sign - qi
+        hs = atan2(b, a)
+        hd = atan2(d, c)
+        mid = 2.0 * atan2(math.sqrt(c * c + d * d), math.sqrt(a * a + b * b))
+        first = hs - hd
+        third = hs + hd
+        if mid <= lock_tol or mid >= PI - lock_tol:
+            nlock += 1
+            if mid <= lock_tol:
+                locked = 2.0 * hs
+            else:
+                locked = -2.0 * hd if extrinsic else 2.0 * hd
+            if extrinsic:
+                first, third = locked, 0.0
+            else:
+                first, third = 0.0, locked
+        if not symmetric:
+            third = third * sign
+            mid -= HALF_PI
+        out[r, first_col] = first - np.rint(first * INV_TAU) * TAU
+        out[r, third_col] = third - np.rint(third * INV_TAU) * TAU
+        out[r, 1] = mid
+    return out, nlock, -1
+
+
+# --------------------------------------------------------------------------------------------
+# Interpolation
+# --------------------------------------------------------------------------------------------
+
+
+@kernel(nt.Tuple((O2, I))(A2, A2, A1))
+def slerp_rows(q0, q1, t):  # type: ignore[no-untyped-def]
+    """``sin((1-t)Ω)/sin Ω a + sin(tΩ)/sin Ω σb`` on the shorter arc, ``a, b`` the unit ends.
+
+    ``Ω = 2 atan2(|a - σb|, |a + σb|)`` (accurate for nearby ends) and
+    ``sin Ω = |a - σb| |a + σb| / 2``; for ``Ω = 0`` the weights are ``1 - t`` and ``t``.
+    """
+    n = rows3(q0.shape[0], q1.shape[0], t.shape[0])
+    s0 = 1 if q0.shape[0] > 1 else 0
+    s1 = 1 if q1.shape[0] > 1 else 0
+    st = 1 if t.shape[0] > 1 else 0
+    out = np.empty((n, 4))
+    for i in range(n):
+        r0, r1 = i * s0, i * s1
+        aw, ax, ay, az, na = scaled4(q0[r0, 0], q0[r0, 1], q0[r0, 2], q0[r0, 3])
+        bw, bx, by, bz, nb = scaled4(q1[r1, 0], q1[r1, 1], q1[r1, 2], q1[r1, 3])
+        tt = t[i * st]
+        if na < 0.0 or nb < 0.0 or tt - tt != 0.0:
+            return out, i
+        fa = 1.0 / math.sqrt(na)
+        fb = 1.0 / math.sqrt(nb)
+        aw, ax, ay, az = aw * fa, ax * fa, ay * fa, az * fa
+        if aw * bw + ax * bx + ay * by + az * bz < 0.0:
+            fb = -fb
+        bw, bx, by, bz = bw * fb, bx * fb, by * fb, bz * fb
+        dw, dx, dy, dz = aw - bw, ax - bx, ay - by, az - bz
+        sw, sx, sy, sz = aw + bw, ax + bx, ay + by, az + bz
+        chord = math.sqrt(dw * dw + dx * dx + dy * dy + dz * dz)
+        other = math.sqrt(sw * sw + sx * sx + sy * sy + sz * sz)
+        omega = 2.0 * atan2(chord, other)
+        sin_omega = 0.5 * chord * other
+        if sin_omega == 0.0:
+            wa, wb = 1.0 - tt, tt
+        else:
+            tw = tt * omega
+            wa = math.sin(omega - tw) / sin_omega
+            wb = math.sin(tw) / sin_omega
+        out[i, 0] = wa * aw + wb * bw
+        out[i, 1] = wa * ax + wb * bx
+        out[i, 2] = wa * ay + wb * by
+        out[i, 3] = wa * az + wb * bz
+    return out, -1
+
+
+@kernel(nt.Tuple((O2, I, I))(A2, A2, A1))
+def nlerp_rows(q0, q1, t):  # type: ignore[no-untyped-def]
+    """``normalize((1 - t) a + t σ b)``; ``bad``: a zero end (kind 0) or a zero blend (kind 1)."""
+    n = rows3(q0.shape[0], q1.shape[0], t.shape[0])
+    s0 = 1 if q0.shape[0] > 1 else 0
+    s1 = 1 if q1.shape[0] > 1 else 0
+    st = 1 if t.shape[0] > 1 else 0
+    out = np.empty((n, 4))
+    for i in range(n):
+        r0, r1 = i * s0, i * s1
+        aw, ax, ay, az, na = scaled4(q0[r0, 0], q0[r0, 1], q0[r0, 2], q0[r0, 3])
+        bw, bx, by, bz, nb = scaled4(q1[r1, 0], q1[r1, 1], q1[r1, 2], q1[r1, 3])
+        tt = t[i * st]
+        if na < 0.0 or nb < 0.0 or tt - tt != 0.0:
+            return out, i, 0
+        fa = 1.0 / math.sqrt(na)
+        fb = 1.0 / math.sqrt(nb)
+        if aw * bw + ax * bx + ay * by + az * bz < 0.0:
+            fb = -fb
+        ua = (1.0 - tt) * fa
+        ub = tt * fb
+        w, x, y, z, n2 = scaled4(
+            ua * aw + ub * bw, ua * ax + ub * bx, ua * ay + ub * by, ua * az + ub * bz
+        )
+        if n2 < 0.0:
+            return out, i, 1
+        f = 1.0 / math.sqrt(n2)
+        out[i, 0] = w * f
+        out[i, 1] = x * f
+        out[i, 2] = y * f
+        out[i, 3] = z * f
+    return out, -1, 0
+
+
+# --------------------------------------------------------------------------------------------
+# Array-level helpers of the earlier numpy core (validated, finite input; raise on zero rows)
+# --------------------------------------------------------------------------------------------
+
+
+def _c(a: F64) -> F64:
+    return np.ascontiguousarray(a, dtype=np.float64)
 
 
 def norm2_cols(q: F64) -> F64:
     """Squared norm of each row of a ``(k, 4)`` (or ``(k, 3)``) block."""
     with np.errstate(over="ignore", under="ignore"):
-        n2 = q[:, 0] * q[:, 0]
-        for i in range(1, q.shape[1]):
-            n2 += q[:, i] * q[:, i]
-    return n2
+        return np.asarray(np.einsum("ij,ij->i", q, q))
 
 
 def robust_norm(v: F64) -> F64:
     """Row norms of ``(k, m)`` without underflow or overflow of the squares."""
     n2 = norm2_cols(v)
     out = np.sqrt(n2)
-    bad = ~((n2 > 1e-280) & (n2 < 1e280))
+    bad = ~((n2 > NORM2_LO) & (n2 < NORM2_HI))
     if bad.any():
         vb = v[bad]
         scale = np.abs(vb).max(axis=1)
@@ -39,153 +780,49 @@ def robust_norm(v: F64) -> F64:
 
 def multiply(p: F64, q: F64) -> F64:
     """Hamilton product of ``(n, 4)`` arrays, row by row."""
-    n = p.shape[0]
-    out = np.empty((n, 4))
-    t = np.empty(min(n, 8192))
-    for sl in blocks(n):
-        a = p[sl]
-        b = q[sl]
-        o = out[sl]
-        k = a.shape[0]
-        tt = t[:k]
-        w0, x0, y0, z0 = a[:, 0], a[:, 1], a[:, 2], a[:, 3]
-        w1, x1, y1, z1 = b[:, 0], b[:, 1], b[:, 2], b[:, 3]
-        ow, ox, oy, oz = o[:, 0], o[:, 1], o[:, 2], o[:, 3]
-        # w = w0 w1 - x0 x1 - y0 y1 - z0 z1
-        np.multiply(w0, w1, out=ow)
-        np.multiply(x0, x1, out=tt)
-        ow -= tt
-        np.multiply(y0, y1, out=tt)
-        ow -= tt
-        np.multiply(z0, z1, out=tt)
-        ow -= tt
-        # x = w0 x1 + x0 w1 + y0 z1 - z0 y1
-        np.multiply(w0, x1, out=ox)
-        np.multiply(x0, w1, out=tt)
-        ox += tt
-        np.multiply(y0, z1, out=tt)
-        ox += tt
-        np.multiply(z0, y1, out=tt)
-        ox -= tt
-        # y = w0 y1 - x0 z1 + y0 w1 + z0 x1
-        np.multiply(w0, y1, out=oy)
-        np.multiply(x0, z1, out=tt)
-        oy -= tt
-        np.multiply(y0, w1, out=tt)
-        oy += tt
-        np.multiply(z0, x1, out=tt)
-        oy += tt
-        # z = w0 z1 + x0 y1 - y0 x1 + z0 w1
-        np.multiply(w0, z1, out=oz)
-        np.multiply(x0, y1, out=tt)
-        oz += tt
-        np.multiply(y0, x1, out=tt)
-        oz -= tt
-        np.multiply(z0, w1, out=tt)
-        oz += tt
-    return out
-
-
-def matrix_from_quaternion(q: F64, name: str = "q") -> F64:
-    """Rotation matrices ``(n, 3, 3)`` of non-zero quaternions ``(n, 4)``."""
-    n = q.shape[0]
-    out = np.empty((n, 3, 3))
-    for sl in blocks(n):
-        qb = q[sl]
-        n2 = norm2_cols(qb)
-        qb, n2 = fix_block_norm(qb, n2, sl.start, name)
-        s = np.divide(2.0, n2, out=n2)
-        w, x, y, z = qb[:, 0], qb[:, 1], qb[:, 2], qb[:, 3]
-        xs = x * s
-        ys = y * s
-        zs = z * s
-        o = out[sl]
-        xx = x * xs
-        yy = y * ys
-        zz = z * zs
-        np.add(yy, zz, out=o[:, 0, 0])
-        np.subtract(1.0, o[:, 0, 0], out=o[:, 0, 0])
-        np.add(xx, zz, out=o[:, 1, 1])
-        np.subtract(1.0, o[:, 1, 1], out=o[:, 1, 1])
-        np.add(xx, yy, out=o[:, 2, 2])
-        np.subtract(1.0, o[:, 2, 2], out=o[:, 2, 2])
-        xy = np.multiply(x, ys, out=xx)
-        wz = np.multiply(w, zs, out=yy)
-        np.subtract(xy, wz, out=o[:, 0, 1])
-        np.add(xy, wz, out=o[:, 1, 0])
-        xz = np.multiply(x, zs, out=xx)
-        wy = np.multiply(w, ys, out=yy)
-        np.add(xz, wy, out=o[:, 0, 2])
-        np.subtract(xz, wy, out=o[:, 2, 0])
-        yz = np.multiply(y, zs, out=xx)
-        wx = np.multiply(w, xs, out=yy)
-        np.subtract(yz, wx, out=o[:, 1, 2])
-        np.add(yz, wx, out=o[:, 2, 1])
-    return out
-
-
-def rotate(q: F64, v: F64, name: str = "q") -> F64:
-    """Rotate ``v[i]`` (``(n, 3)``) by non-zero quaternion ``q[i]`` (``(n, 4)``).
-
-    Uses ``t = 2 u x v / |q|^2``, ``v' = v + w t + u x t`` with ``u`` the
-    vector part of ``q``.
-    """
-    n = q.shape[0]
-    out = np.empty((n, 3))
-    for sl in blocks(n):
-        qb = q[sl]
-        n2 = norm2_cols(qb)
-        qb, n2 = fix_block_norm(qb, n2, sl.start, name)
-        s = np.divide(2.0, n2, out=n2)
-        w, x, y, z = qb[:, 0], qb[:, 1], qb[:, 2], qb[:, 3]
-        vb = v[sl]
-        vx, vy, vz = vb[:, 0], vb[:, 1], vb[:, 2]
-        tmp = np.empty_like(s)
-        # t = s * (u x v)
-        tx = y * vz
-        np.multiply(z, vy, out=tmp)
-        tx -= tmp
-        tx *= s
-        ty = z * vx
-        np.multiply(x, vz, out=tmp)
-        ty -= tmp
-        ty *= s
-        tz = x * vy
-        np.multiply(y, vx, out=tmp)
-        tz -= tmp
-        tz *= s
-        o = out[sl]
-        ox, oy, oz = o[:, 0], o[:, 1], o[:, 2]
-        # o = v + w t + u x t
-        np.multiply(w, tx, out=ox)
-        ox += vx
-        np.multiply(y, tz, out=tmp)
-        ox += tmp
-        np.multiply(z, ty, out=tmp)
-        ox -= tmp
-        np.multiply(w, ty, out=oy)
-        oy += vy
-        np.multiply(z, tx, out=tmp)
-        oy += tmp
-        np.multiply(x, tz, out=tmp)
-        oy -= tmp
-        np.multiply(w, tz, out=oz)
-        oz += vz
-        np.multiply(x, ty, out=tmp)
-        oz += tmp
-        np.multiply(y, tx, out=tmp)
-        oz -= tmp
+    out, bad = multiply_rows(_c(p), _c(q))
+    if bad >= 0:
+        check_finite(p, "p", "quaternion")
+        check_finite(q, "q", "quaternion")
     return out
 
 
 def normalize(q: F64, name: str = "q", what: str = "quaternion") -> F64:
     """Unit rows of a ``(n, m)`` array of non-zero vectors."""
-    n = q.shape[0]
-    out = np.empty_like(q)
-    for sl in blocks(n):
-        qb = q[sl]
-        n2 = norm2_cols(qb)
-        qb, n2 = fix_block_norm(qb, n2, sl.start, name, what)
-        np.sqrt(n2, out=n2)
-        np.divide(qb, n2[:, None], out=out[sl])
+    flat = _c(q)
+    out, bad = normalize_rows(flat)
+    if bad >= 0:
+        check_finite(flat, name, what)
+        raise_zero(name, what, bad)
     return out
+
+
+def matrix_from_quaternion(q: F64, name: str = "q") -> F64:
+    """Rotation matrices ``(n, 3, 3)`` of non-zero quaternions ``(n, 4)``."""
+    flat = _c(q)
+    out, bad = matrix_from_quaternion_rows(flat)
+    if bad >= 0:
+        check_finite(flat, name, "quaternion")
+        raise_zero(name, "quaternion", bad)
+    return out
+
+
+def rotate(q: F64, v: F64, name: str = "q") -> F64:
+    """Rotate ``v[i]`` (``(n, 3)``) by non-zero quaternion ``q[i]`` (``(n, 4)``)."""
+    qf, vf = _c(q), _c(v)
+    out, bad = rotate_rows(qf, vf)
+    if bad >= 0:
+        check_finite(qf, name, "quaternion")
+        check_finite(vf, "v", "vector")
+        if not qf[bad if qf.shape[0] > 1 else 0].any():
+            raise_zero(name, "quaternion", bad)
+        raise_overflow("v")
+    return out
+
+
+def raise_overflow(name: str) -> None:
+    """A finite input whose result overflowed to inf."""
+    raise ValueError(
+        f"{name}: the result must be finite, got an overflow to inf for finite input of "
+        f"magnitude near the float64 limit"
+    )

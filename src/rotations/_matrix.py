@@ -11,14 +11,23 @@ from numpy.typing import ArrayLike, NDArray
 
 from . import _kernels as K
 from ._quaternion import (
+    _explain_quaternion,
     _quat,
+    _rows,
     _scalar,
     _vec,
     axis_angle_from_quaternion,
     quaternion_from_rotation_vector,
     rotation_vector_from_quaternion,
 )
-from ._validation import as_float_array, blocks, broadcast_flat, parse_axis
+from ._validation import (
+    as_float_array,
+    broadcast_flat,
+    check_finite,
+    is_vector,
+    parse_axis,
+    parse_count,
+)
 
 F64 = NDArray[np.float64]
 
@@ -40,8 +49,8 @@ __all__ = [
 ]
 
 
-def _mat(R: ArrayLike, name: str = "R") -> F64:
-    return as_float_array(R, name, (3, 3), "matrix")
+def _mat(R: ArrayLike, name: str = "R", finite: bool = True) -> F64:
+    return as_float_array(R, name, (3, 3), "matrix", finite)
 
 
 def identity_matrix(shape: int | tuple[int, ...] = ()) -> F64:
@@ -55,8 +64,14 @@ def identity_matrix(shape: int | tuple[int, ...] = ()) -> F64:
     Returns
     -------
     R : ndarray, shape ``(*shape, 3, 3)``
+
+    Raises
+    ------
+    ValueError
+        If ``shape`` is not a non-negative int or a tuple of them (a float, bool or string
+        count is refused, not rounded or read).
     """
-    lead = (shape,) if isinstance(shape, int | np.integer) else tuple(shape)
+    lead = parse_count(shape, "shape")
     return np.broadcast_to(np.eye(3), (*lead, 3, 3)).copy()
 
 
@@ -111,8 +126,16 @@ def matrix_from_quaternion(q: ArrayLike) -> F64:
     ValueError
         Zero quaternion, NaN/inf, wrong trailing shape.
     """
-    qa = _quat(q)
-    return K.matrix_from_quaternion(qa.reshape(-1, 4)).reshape((*qa.shape[:-1], 3, 3))
+    if is_vector(q, 4):
+        out, bad = K.matrix_from_quaternion_one(q)
+        if bad < 0:
+            return out
+    qa = _quat(q, finite=False)
+    flat = _rows(qa, 1)
+    out, bad = K.matrix_from_quaternion_rows(flat)
+    if bad >= 0:
+        _explain_quaternion(flat, "q", bad, given=qa)
+    return out.reshape((*qa.shape[:-1], 3, 3))
 
 
 def _rotation_error(Rb: F64) -> tuple[F64, F64]:
@@ -152,50 +175,16 @@ def _check_rotation_block(Rb: F64, offset: int, atol: float, name: str) -> None:
 
 
 def _shepperd(R: F64, validate: bool, atol: float, name: str) -> F64:
-    """Quaternions (w >= 0) of ``(n, 3, 3)`` rotation matrices."""
-    n = R.shape[0]
-    out = np.empty((n, 4))
-    m = min(n, 8192)
-    Kb = np.empty((m, 4, 4))
-    rows_buf = np.empty((m, 4))
-    base = 4 * np.arange(m)
-    for sl in blocks(n):
-        Rb = R[sl]
-        k = Rb.shape[0]
+    """Canonical unit quaternions of C-contiguous ``(n, 3, 3)`` rotation matrices."""
+    out, bad = K.quaternion_from_matrix_rows(R, bool(validate), float(atol))
+    if bad >= 0:
+        check_finite(R, name, "matrix")
         if validate:
-            _check_rotation_block(Rb, sl.start, atol, name)
-        r00, r01, r02 = Rb[:, 0, 0], Rb[:, 0, 1], Rb[:, 0, 2]
-        r10, r11, r12 = Rb[:, 1, 0], Rb[:, 1, 1], Rb[:, 1, 2]
-        r20, r21, r22 = Rb[:, 2, 0], Rb[:, 2, 1], Rb[:, 2, 2]
-        # Kb = 4 q q^T (symmetric); each row i is 4 q_i q.
-        Km = Kb[:k]
-        tr = r00 + r11 + r22
-        np.add(tr, 1.0, out=Km[:, 0, 0])
-        a = 1.0 + r00
-        np.subtract(a, r11 + r22, out=Km[:, 1, 1])
-        b = 1.0 - r00
-        np.subtract(b + r11, r22, out=Km[:, 2, 2])
-        np.subtract(b - r11, -r22, out=Km[:, 3, 3])
-        np.subtract(r21, r12, out=Km[:, 0, 1])
-        np.subtract(r02, r20, out=Km[:, 0, 2])
-        np.subtract(r10, r01, out=Km[:, 0, 3])
-        np.add(r01, r10, out=Km[:, 1, 2])
-        np.add(r02, r20, out=Km[:, 1, 3])
-        np.add(r12, r21, out=Km[:, 2, 3])
-        Km[:, 1, 0] = Km[:, 0, 1]
-        Km[:, 2, 0] = Km[:, 0, 2]
-        Km[:, 3, 0] = Km[:, 0, 3]
-        Km[:, 2, 1] = Km[:, 1, 2]
-        Km[:, 3, 1] = Km[:, 1, 3]
-        Km[:, 3, 2] = Km[:, 2, 3]
-        diag = Km.reshape(k, 16)[:, ::5]
-        idx = np.argmax(diag, axis=1)
-        idx += base[:k]
-        rows = np.take(Km.reshape(4 * k, 4), idx, axis=0, out=rows_buf[:k])
-        n2 = K.norm2_cols(rows)
-        f = np.where(rows[:, 0] < 0, -1.0, 1.0)
-        f /= np.sqrt(n2)
-        np.multiply(rows, f[:, None], out=out[sl])
+            _check_rotation_block(R[bad : bad + 1], bad, atol, name)
+        raise ValueError(
+            f"{name}: matrix entries must be small enough for a finite quaternion, got "
+            f"{R[bad].tolist()} at flattened index {bad}"
+        )
     return out
 
 
@@ -263,10 +252,12 @@ def quaternion_from_matrix(
     validate: bool = True,
     atol: float = ROTATION_ATOL,
 ) -> F64:
-    """Unit quaternion (``w >= 0``) of a rotation matrix.
+    """Unit quaternion (canonical: ``w >= 0``) of a rotation matrix.
 
     Convention: active rotation of column vectors, scalar-first Hamilton
-    quaternion; exact inverse of :func:`matrix_from_quaternion` up to sign.
+    quaternion; exact inverse of :func:`matrix_from_quaternion` up to sign. The result is
+    the canonical representative of ``±q`` (as :func:`quaternion_canonical`): ``w >= 0``,
+    and when ``w == 0`` (half turns) its first non-zero component is positive.
 
     Uses Shepperd's method: the row of ``4 q q^T`` with the largest diagonal
     entry is normalised, which is accurate for every rotation, including
@@ -289,7 +280,7 @@ def quaternion_from_matrix(
     Returns
     -------
     q : ndarray, shape (..., 4)
-        With ``w >= 0``.
+        With ``w >= 0`` (first non-zero component positive when ``w == 0``).
 
     Raises
     ------
@@ -298,11 +289,10 @@ def quaternion_from_matrix(
         ``nearest``) a matrix that is not a rotation within ``atol``:
         reflections, scalings and shears are rejected.
     """
-    Ra = _mat(R)
+    Ra = _mat(R, finite=nearest)
     if nearest:
         Ra = nearest_rotation_matrix(Ra)
-    flat = Ra.reshape(-1, 3, 3)
-    q = _shepperd(flat, validate and not nearest, atol, "R")
+    q = _shepperd(_rows(Ra, 2), validate and not nearest, atol, "R")
     return q.reshape((*Ra.shape[:-2], 4))
 
 

@@ -12,13 +12,13 @@ from numpy.typing import ArrayLike, NDArray
 
 from . import _kernels as K
 from ._validation import (
-    NORM2_HI,
-    NORM2_LO,
     as_float_array,
-    blocks,
     broadcast_flat,
+    broadcast_leads,
     check_finite,
-    fix_block_norm,
+    is_vector,
+    parse_count,
+    raise_zero,
 )
 
 F64 = NDArray[np.float64]
@@ -41,16 +41,54 @@ __all__ = [
 ]
 
 
-def _quat(q: ArrayLike, name: str = "q") -> F64:
-    return as_float_array(q, name, (4,), "quaternion")
+def _quat(q: ArrayLike, name: str = "q", finite: bool = True) -> F64:
+    return as_float_array(q, name, (4,), "quaternion", finite)
 
 
-def _vec(v: ArrayLike, name: str, what: str = "vector") -> F64:
-    return as_float_array(v, name, (3,), what)
+def _vec(v: ArrayLike, name: str, what: str = "vector", finite: bool = True) -> F64:
+    return as_float_array(v, name, (3,), what, finite)
 
 
-def _scalar(t: ArrayLike, name: str, what: str) -> F64:
-    return as_float_array(t, name, (), what)
+def _scalar(t: ArrayLike, name: str, what: str, finite: bool = True) -> F64:
+    return as_float_array(t, name, (), what, finite)
+
+
+def _rows(a: F64, core: int) -> F64:
+    """``a`` as C-contiguous rows ``(-1, *core)`` for a kernel (a view when it already is)."""
+    return np.ascontiguousarray(a.reshape((-1, *a.shape[a.ndim - core :])))
+
+
+def _pair(arrays: list[tuple[F64, int, str]]) -> tuple[tuple[int, ...], list[F64]]:
+    """Broadcast leading axes for a pairing kernel: each operand as rows, one row or ``n``.
+
+    An operand whose leading shape is all ones (a single rotation, say) is passed as one row
+    that the kernel reuses for every ``i`` instead of being copied ``n`` times; any other
+    broadcast is materialised.
+    """
+    leads = [a.shape[: a.ndim - nt] for a, nt, _ in arrays]
+    if all(ld == leads[0] for ld in leads):
+        return leads[0], [_rows(a, nt) for a, nt, _ in arrays]
+    shape = broadcast_leads(leads, [nm for _, _, nm in arrays])
+    out = []
+    for (a, nt, _), ld in zip(arrays, leads, strict=True):
+        if all(k == 1 for k in ld):
+            out.append(_rows(a, nt))
+        else:
+            out.append(_rows(np.broadcast_to(a, shape + a.shape[a.ndim - nt :]), nt))
+    return shape, out
+
+
+def _explain_quaternion(
+    flat: F64, name: str, row: int, what: str = "quaternion", given: F64 | None = None
+) -> None:
+    """Raise for row ``row`` of ``flat`` that a kernel could not use: non-finite or zero.
+
+    ``given`` is the array as the caller passed it, so that a non-finite entry is reported
+    at its index there.
+    """
+    check_finite(flat if given is None else given, name, what)
+    if not flat[row if flat.shape[0] > 1 else 0].any():
+        raise_zero(name, what, row)
 
 
 def identity_quaternion(shape: int | tuple[int, ...] = ()) -> F64:
@@ -66,8 +104,14 @@ def identity_quaternion(shape: int | tuple[int, ...] = ()) -> F64:
     Returns
     -------
     q : ndarray, shape ``(*shape, 4)``
+
+    Raises
+    ------
+    ValueError
+        If ``shape`` is not a non-negative int or a tuple of them (a float, bool or string
+        count is refused, not rounded or read).
     """
-    lead = (shape,) if isinstance(shape, int | np.integer) else tuple(shape)
+    lead = parse_count(shape, "shape")
     out = np.zeros((*lead, 4))
     out[..., 0] = 1.0
     return out
@@ -78,6 +122,7 @@ def quaternion_multiply(p: ArrayLike, q: ArrayLike) -> F64:
 
     Convention: scalar-first Hamilton quaternions, ``ij = k``;
     ``matrix_from_quaternion(p q) == matrix_from_quaternion(p) @ matrix_from_quaternion(q)``.
+    The product keeps its algebraic sign (it is not made canonical).
 
     Parameters
     ----------
@@ -94,13 +139,22 @@ def quaternion_multiply(p: ArrayLike, q: ArrayLike) -> F64:
     Raises
     ------
     ValueError
-        Wrong trailing shape, NaN/inf, or non-broadcastable leading shapes.
+        Wrong trailing shape, NaN/inf (or a product overflowing to inf), or
+        non-broadcastable leading shapes.
     """
-    pa = _quat(p, "p")
-    qa = _quat(q, "q")
-    shape, (pf, qf) = broadcast_flat([(pa, 1, "p"), (qa, 1, "q")])
-    return K.multiply(pf, qf).reshape((*shape, 4))
-
+    if is_vector(p, 4) and is_vector(q, 4):
+        out, bad = K.multiply_one(p, q)
+        if bad < 0:
+            return out
+    pa = _quat(p, "p", finite=False)
+    qa = _quat(q, "q", finite=False)
+    shape, (pf, qf) = _pair([(pa, 1, "p"), (qa, 1, "q")])
+    out, bad = K.multiply_rows(pf, qf)
+    if bad >= 0:
+        check_finite(pa, "p", "quaternion")
+        check_finite(qa, "q", "quaternion")
+        K.raise_overflow("quaternion_multiply(p, q)")
+    return out.reshape((*shape, 4))
 
 def compose_quaternions(*qs: ArrayLike) -> F64:
     """Compose rotations: ``compose_quaternions(a, b, c) = a b c`` (``c`` acts first).
@@ -130,7 +184,7 @@ def quaternion_conjugate(q: ArrayLike) -> F64:
     """Conjugate ``(w, -x, -y, -z)``.
 
     Convention: scalar-first ``(w, x, y, z)``; for a unit quaternion this is
-    the inverse rotation.
+    the inverse rotation. The sign of ``w`` is kept.
 
     Parameters
     ----------
@@ -142,7 +196,6 @@ def quaternion_conjugate(q: ArrayLike) -> F64:
     """
     qa = _quat(q)
     return qa * np.array([1.0, -1.0, -1.0, -1.0])
-
 
 def quaternion_norm(q: ArrayLike) -> F64:
     """Euclidean norm ``sqrt(w^2 + x^2 + y^2 + z^2)``.
@@ -185,14 +238,18 @@ def quaternion_normalize(q: ArrayLike) -> F64:
     ValueError
         For a zero quaternion, NaN/inf, or a wrong trailing shape.
     """
-    qa = _quat(q)
-    return K.normalize(qa.reshape(-1, 4), "q").reshape(qa.shape)
-
+    qa = _quat(q, finite=False)
+    flat = _rows(qa, 1)
+    out, bad = K.normalize_rows(flat)
+    if bad >= 0:
+        _explain_quaternion(flat, "q", bad, given=qa)
+    return out.reshape(qa.shape)
 
 def quaternion_inverse(q: ArrayLike) -> F64:
     """Multiplicative inverse ``conj(q) / |q|^2``.
 
-    Convention: scalar-first ``(w, x, y, z)``; ``q q^-1 = (1, 0, 0, 0)``.
+    Convention: scalar-first ``(w, x, y, z)``; ``q q^-1 = (1, 0, 0, 0)``; the sign of ``w``
+    is kept.
 
     Parameters
     ----------
@@ -208,22 +265,12 @@ def quaternion_inverse(q: ArrayLike) -> F64:
     ValueError
         For a zero quaternion, NaN/inf, or a wrong trailing shape.
     """
-    qa = _quat(q)
-    flat = qa.reshape(-1, 4)
-    out = np.empty_like(flat)
-    for sl in blocks(flat.shape[0]):
-        qb = flat[sl]
-        n2 = K.norm2_cols(qb)
-        qb2, n2b = fix_block_norm(qb, n2, sl.start, "q")
-        if qb2 is not qb:  # rescaled rows: q^-1 = conj(q/s) / (|q/s|^2 s)
-            scale = np.abs(qb).max(axis=1)
-            fixed = (n2 <= NORM2_LO) | (n2 >= NORM2_HI)
-            n2b = np.where(fixed, n2b * scale, n2b)
-            qb = qb2
-        np.divide(qb, n2b[:, None], out=out[sl])
-        out[sl, 1:] *= -1.0
+    qa = _quat(q, finite=False)
+    flat = _rows(qa, 1)
+    out, bad = K.inverse_rows(flat)
+    if bad >= 0:
+        _explain_quaternion(flat, "q", bad, given=qa)
     return out.reshape(qa.shape)
-
 
 def quaternion_canonical(q: ArrayLike) -> F64:
     """Representative of ``{q, -q}`` with ``w >= 0``.
@@ -271,40 +318,46 @@ def rotate_vectors(q: ArrayLike, v: ArrayLike) -> F64:
     Raises
     ------
     ValueError
-        Wrong trailing shapes, NaN/inf, zero quaternion, or non-broadcastable
-        leading shapes.
+        Wrong trailing shapes, NaN/inf (or a result overflowing to inf), zero
+        quaternion, or non-broadcastable leading shapes.
     """
-    qa = _quat(q)
-    va = as_float_array(v, "v", (3,), "vector", finite=False)
+    if is_vector(q, 4) and is_vector(v, 3):
+        out, bad = K.rotate_one(q, v)
+        if bad < 0:
+            return out
+    qa = _quat(q, finite=False)
+    va = _vec(v, "v", finite=False)
     if qa.size == 4:
-        # One rotation: convert once to a matrix, then matmul in cache-sized
-        # chunks, checking each output chunk for NaN/inf while it is hot.
-        lead = np.broadcast_shapes(qa.shape[:-1], va.shape[:-1])
-        rt = K.matrix_from_quaternion(qa.reshape(1, 4))[0].T.copy()
-        vf = va.reshape(-1, 3)
-        out = np.empty_like(vf)
-        step = 16384
-        with np.errstate(all="ignore"):
-            for start in range(0, vf.shape[0], step):
-                o = out[start : start + step]
-                np.matmul(vf[start : start + step], rt, out=o)
-                if not np.isfinite(np.add.reduce(o, axis=None)) and not np.isfinite(o).all():
-                    check_finite(vf, "v", "vector")
-                    raise ValueError(
-                        "v: rotated vectors must be finite, got an overflow to inf for "
-                        "finite input of magnitude near the float64 limit"
-                    )
+        # One rotation over many vectors: the matrix once, then R v per vector.
+        lead = broadcast_leads([qa.shape[:-1], va.shape[:-1]], ["q", "v"])
+        qf = qa.reshape(4)
+        vb = va if va.shape[:-1] == lead else np.broadcast_to(va, (*lead, 3))
+        out, bad = K.rotate_by_one(qf, _rows(vb, 1))
+        if bad != -1:
+            check_finite(qa, "q", "quaternion")
+            if bad == -2:
+                raise_zero("q", "quaternion", 0)
+            check_finite(va, "v", "vector")
+            K.raise_overflow("v")
         return out.reshape((*lead, 3))
-    check_finite(va, "v", "vector")
-    shape, (qf, vf) = broadcast_flat([(qa, 1, "q"), (va, 1, "v")])
-    return K.rotate(qf, vf).reshape((*shape, 3))
-
+    shape, (qf, vf) = _pair([(qa, 1, "q"), (va, 1, "v")])
+    out, bad = K.rotate_rows(qf, vf)
+    if bad >= 0:
+        check_finite(qa, "q", "quaternion")
+        check_finite(va, "v", "vector")
+        _explain_quaternion(qf, "q", bad)
+        K.raise_overflow("v")
+    return out.reshape((*shape, 3))
 
 def quaternion_from_axis_angle(axis: ArrayLike, angle: ArrayLike) -> F64:
-    """Unit quaternion ``(cos(θ/2), sin(θ/2) n)`` of a rotation by ``angle`` about ``axis``.
+    """Unit quaternion ``±(cos(θ/2), sin(θ/2) n)`` of a rotation by ``angle`` about ``axis``.
 
     Convention: right-handed (counter-clockwise looking down the axis),
-    radians, scalar-first Hamilton quaternion; the axis is normalised.
+    radians, scalar-first Hamilton quaternion; the axis is normalised. The result is the
+    canonical representative of ``±q`` (as :func:`quaternion_canonical`): ``w >= 0``, and
+    when ``w == 0`` (half turns) its first non-zero component is positive. So an angle
+    beyond ``π`` (or below ``-π``) gives the same quaternion as the equivalent angle in
+    ``[-π, π]``; the double cover is not tracked.
 
     Parameters
     ----------
@@ -316,34 +369,23 @@ def quaternion_from_axis_angle(axis: ArrayLike, angle: ArrayLike) -> F64:
     Returns
     -------
     q : ndarray, shape (..., 4)
-        Angles beyond ``2π`` are kept, so ``w`` may be negative.
+        Unit quaternions with ``w >= 0``.
 
     Raises
     ------
     ValueError
         Zero axis, NaN/inf, wrong trailing shape.
     """
-    ax = _vec(axis, "axis", "rotation axis")
-    an = _scalar(angle, "angle", "angle")
-    shape, (af, tf) = broadcast_flat([(ax, 1, "axis"), (an, 0, "angle")])
-    unit = K.normalize(af, "axis", "rotation axis")
-    half = 0.5 * tf
-    out = np.empty((af.shape[0], 4))
-    out[:, 0] = np.cos(half)
-    np.multiply(unit, np.sin(half)[:, None], out=out[:, 1:])
+    ax = _vec(axis, "axis", "rotation axis", finite=False)
+    an = _scalar(angle, "angle", "angle", finite=False)
+    shape, (af, tf) = _pair([(ax, 1, "axis"), (an, 0, "angle")])
+    out, bad = K.quaternion_from_axis_angle_rows(af, tf)
+    if bad >= 0:
+        check_finite(ax, "axis", "rotation axis")
+        check_finite(an, "angle", "angle")
+        raise_zero("axis", "rotation axis", bad)
     return out.reshape((*shape, 4))
 
-
-def _unit_canonical_flat(q: F64, name: str = "q") -> F64:
-    """Unit quaternions, sign as in :func:`quaternion_canonical` (flat ``(n, 4)``)."""
-    u = K.normalize(q, name)
-    lead = u[:, 0]
-    if not (lead != 0).all():  # 180° turns: first non-zero component positive
-        lead = u[:, 3]
-        for i in (2, 1, 0):
-            lead = np.where(u[:, i] != 0, u[:, i], lead)
-    u *= np.where(lead < 0, -1.0, 1.0)[:, None]
-    return u
 
 
 def axis_angle_from_quaternion(q: ArrayLike) -> tuple[F64, F64]:
@@ -370,27 +412,21 @@ def axis_angle_from_quaternion(q: ArrayLike) -> tuple[F64, F64]:
     ValueError
         Zero quaternion, NaN/inf, wrong trailing shape.
     """
-    qa = _quat(q)
-    u = _unit_canonical_flat(qa.reshape(-1, 4))
-    vec = u[:, 1:]
-    s = K.robust_norm(vec)
-    angle = 2.0 * np.arctan2(s, u[:, 0])
-    axis = np.zeros_like(vec)
-    axis[:, 0] = 1.0
-    nz = s > 0
-    if nz.all():
-        axis = K.normalize(vec, "q")
-    elif nz.any():
-        axis[nz] = K.normalize(vec[nz], "q")
+    qa = _quat(q, finite=False)
+    flat = _rows(qa, 1)
+    axis, angle, bad = K.axis_angle_from_quaternion_rows(flat)
+    if bad >= 0:
+        _explain_quaternion(flat, "q", bad, given=qa)
     lead = qa.shape[:-1]
     return axis.reshape((*lead, 3)), angle.reshape(lead)
-
 
 def quaternion_from_rotation_vector(rotvec: ArrayLike) -> F64:
     """Unit quaternion of a rotation vector ``r = θ n`` (axis times angle).
 
     Convention: right-handed, radians, scalar-first Hamilton quaternion;
-    the zero vector is the identity.
+    the zero vector is the identity. The result is the canonical representative of ``±q``
+    (as :func:`quaternion_canonical`): ``w >= 0``, and when ``w == 0`` (``|r|`` an odd
+    multiple of ``π``) its first non-zero component is positive.
 
     Parameters
     ----------
@@ -399,23 +435,19 @@ def quaternion_from_rotation_vector(rotvec: ArrayLike) -> F64:
     Returns
     -------
     q : ndarray, shape (..., 4)
-        ``(cos(θ/2), sin(θ/2)/θ r)``; a Taylor series is used for small ``θ``.
-    """
-    r = _vec(rotvec, "rotvec", "rotation vector")
-    flat = r.reshape(-1, 3)
-    scale = np.abs(flat).max(axis=1, initial=0.0)
-    safe = np.where(scale > 0, scale, 1.0)
-    theta = np.sqrt(K.norm2_cols(flat / safe[:, None])) * scale
-    half = 0.5 * theta
-    small = theta < 1e-4
-    th2 = theta * theta
-    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-        factor = np.where(small, 0.5 - th2 / 48.0 + th2 * th2 / 3840.0, np.sin(half) / theta)
-    out = np.empty((flat.shape[0], 4))
-    out[:, 0] = np.cos(half)
-    np.multiply(flat, factor[:, None], out=out[:, 1:])
-    return out.reshape((*r.shape[:-1], 4))
+        ``±(cos(θ/2), sin(θ/2)/θ r)``; a Taylor series is used for small ``θ``.
 
+    Raises
+    ------
+    ValueError
+        NaN/inf, wrong trailing shape.
+    """
+    r = _vec(rotvec, "rotvec", "rotation vector", finite=False)
+    flat = _rows(r, 1)
+    out, bad = K.quaternion_from_rotation_vector_rows(flat)
+    if bad >= 0:
+        check_finite(r, "rotvec", "rotation vector")
+    return out.reshape((*r.shape[:-1], 4))
 
 def rotation_vector_from_quaternion(q: ArrayLike) -> F64:
     """Rotation vector ``θ n`` with ``θ`` in ``[0, π]``.
@@ -432,18 +464,12 @@ def rotation_vector_from_quaternion(q: ArrayLike) -> F64:
     -------
     rotvec : ndarray, shape (..., 3)
     """
-    qa = _quat(q)
-    u = _unit_canonical_flat(qa.reshape(-1, 4))
-    vec = u[:, 1:]
-    s = K.robust_norm(vec)
-    w = u[:, 0]
-    angle = 2.0 * np.arctan2(s, w)
-    small = s < 1e-6
-    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-        # w >= sqrt(1 - 1e-12) where small, so 2/w is safe there.
-        factor = np.where(small, 2.0 / w * (1.0 - (s * s) / (3.0 * w * w)), angle / s)
-    return (vec * factor[:, None]).reshape((*qa.shape[:-1], 3))
-
+    qa = _quat(q, finite=False)
+    flat = _rows(qa, 1)
+    out, bad = K.rotation_vector_from_quaternion_rows(flat)
+    if bad >= 0:
+        _explain_quaternion(flat, "q", bad, given=qa)
+    return out.reshape((*qa.shape[:-1], 3))
 
 def quaternion_angle_distance(p: ArrayLike, q: ArrayLike) -> F64:
     """Angle of the rotation taking ``p`` to ``q`` (geodesic distance on SO(3)).

@@ -6,6 +6,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from . import _kernels as K
+from ._validation import parse_count
 
 F64 = NDArray[np.float64]
 
@@ -22,17 +23,8 @@ def _generator(rng: np.random.Generator | int | None) -> np.random.Generator:
     )
 
 
-def _shape(n: int | tuple[int, ...] | None) -> tuple[int, ...]:
-    if n is None:
-        return ()
-    if isinstance(n, int | np.integer) and not isinstance(n, bool):
-        if n < 0:
-            raise ValueError(f"n must be a non-negative count, got {n}")
-        return (int(n),)
-    shape = tuple(int(k) for k in n)
-    if any(k < 0 for k in shape):
-        raise ValueError(f"n must be a non-negative count or shape, got {n}")
-    return shape
+def _shape(n: object) -> tuple[int, ...]:
+    return parse_count(n, "n", allow_none=True)
 
 
 def random_quaternion(
@@ -58,6 +50,12 @@ def random_quaternion(
     Returns
     -------
     q : ndarray, shape (n, 4)
+
+    Raises
+    ------
+    ValueError
+        If ``n`` is not None, a non-negative int or a tuple of them (a float, bool or
+        string count is refused), or ``rng`` is not a Generator, an int or None.
     """
     gen = _generator(rng)
     shape = _shape(n)
@@ -88,6 +86,12 @@ def random_rotation_matrix(
     Returns
     -------
     R : ndarray, shape (n, 3, 3)
+
+    Raises
+    ------
+    ValueError
+        As :func:`random_quaternion`.
     """
     q = random_quaternion(n, rng)
-    return K.matrix_from_quaternion(q.reshape(-1, 4)).reshape((*q.shape[:-1], 3, 3))
+    R, _ = K.matrix_from_quaternion_rows(q.reshape(-1, 4))
+    return R.reshape((*q.shape[:-1], 3, 3))

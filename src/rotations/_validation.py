@@ -18,10 +18,14 @@ __all__ = [
     "as_float_array",
     "blocks",
     "broadcast_flat",
+    "broadcast_leads",
     "check_finite",
     "fix_block_norm",
+    "is_vector",
     "parse_axis",
+    "parse_count",
     "parse_seq",
+    "raise_zero",
 ]
 
 #: Rows processed per block by the column-wise kernels (fits in L2 cache).
@@ -97,6 +101,63 @@ def as_float_array(
     return arr
 
 
+_F64 = np.dtype(np.float64)
+
+
+def is_vector(x: object, n: int) -> bool:
+    """Whether ``x`` is already a float64 array of shape ``(n,)``: the single-rotation fast path.
+
+    Such an input needs no conversion and no shape check; the kernel it goes to checks that
+    its entries are finite (and non-zero where that matters) and reports otherwise.
+    """
+    return type(x) is np.ndarray and x.dtype is _F64 and x.shape == (n,)  # type: ignore[attr-defined]
+
+
+def raise_zero(name: str, what: str, row: int) -> None:
+    """Raise the error for a zero quaternion (or axis) at flattened index ``row``."""
+    raise ValueError(
+        f"{name}: {what} must be non-zero (zero has no inverse and is no rotation), got a zero "
+        f"{what} (norm 0) at flattened index {row}"
+    )
+
+
+def parse_count(n: object, name: str = "shape", allow_none: bool = False) -> tuple[int, ...]:
+    """A batch shape from a count or a tuple of counts.
+
+    Parameters
+    ----------
+    n : int or tuple of int (or None if ``allow_none``)
+        A non-negative integer (Python or numpy integer, not bool), or a sequence of them.
+    name : str
+        Argument name used in error messages.
+    allow_none : bool
+        Whether ``None`` (a single element, shape ``()``) is accepted.
+
+    Raises
+    ------
+    ValueError
+        For a float, bool, string or other non-integer count, or a negative one.
+    """
+    expected = "a non-negative int or a tuple of non-negative ints"
+    if n is None and allow_none:
+        return ()
+    if isinstance(n, int | np.integer) and not isinstance(n, bool | np.bool_):
+        if n < 0:
+            raise ValueError(f"{name} must be a non-negative count, got {n}")
+        return (int(n),)
+    if isinstance(n, tuple | list):
+        for k in n:
+            if not isinstance(k, int | np.integer) or isinstance(k, bool | np.bool_):
+                raise ValueError(
+                    f"{name} must be {expected}, got {n!r} (entry {k!r} of type "
+                    f"{type(k).__name__})"
+                )
+            if k < 0:
+                raise ValueError(f"{name} must be a non-negative count or shape, got {n!r}")
+        return tuple(int(k) for k in n)
+    raise ValueError(f"{name} must be {expected}, got {n!r} of type {type(n).__name__}")
+
+
 def check_finite(arr: NDArray, name: str, what: str) -> None:
     """Raise ``ValueError`` if ``arr`` holds NaN or infinity.
 
@@ -139,16 +200,7 @@ def broadcast_flat(
         ``(prod(shape),) + core`` (a view when no copy is needed).
     """
     leads = [a.shape[: a.ndim - nt] for a, nt, _ in arrays]
-    try:
-        shape = np.broadcast_shapes(*leads)
-    except ValueError:
-        desc = ", ".join(
-            f"{nm} has leading shape {ld}"
-            for (_, _, nm), ld in zip(arrays, leads, strict=True)
-        )
-        raise ValueError(
-            f"leading (batch) shapes must broadcast together like a ufunc, got: {desc}"
-        ) from None
+    shape = broadcast_leads(leads, [nm for _, _, nm in arrays])
     flat = []
     for a, nt, _ in arrays:
         core = a.shape[a.ndim - nt :]
@@ -156,6 +208,18 @@ def broadcast_flat(
             a = np.broadcast_to(a, shape + core)
         flat.append(a.reshape((-1, *core)))
     return shape, flat
+
+
+def broadcast_leads(leads: list[tuple[int, ...]], names: list[str]) -> tuple[int, ...]:
+    """The broadcast of leading (batch) shapes, or a ``ValueError`` naming each operand's."""
+    try:
+        return np.broadcast_shapes(*leads)
+    except ValueError:
+        pairs = zip(names, leads, strict=True)
+        desc = ", ".join(f"{nm} has leading shape {ld}" for nm, ld in pairs)
+        raise ValueError(
+            f"leading (batch) shapes must broadcast together like a ufunc, got: {desc}"
+        ) from None
 
 
 def blocks(n: int) -> Iterator[slice]:
