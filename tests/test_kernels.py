@@ -257,7 +257,7 @@ def test_every_kernel_has_one_signature_and_compiles_no_other() -> None:
         assert len(d.signatures) == 1, d
         assert d._cache.__class__.__name__ == "FunctionCache", d  # cache=True
     with pytest.raises(TypeError, match="No matching definition"):
-        K.multiply_rows(np.zeros((2, 4), dtype=np.float32), np.zeros((2, 4)))
+        K.multiply_rows(np.zeros((2, 4), dtype=np.float32), np.zeros((2, 4)), np.empty((2, 4)))
 
 
 def test_import_and_warm_up_write_nothing_to_stderr() -> None:

@@ -106,7 +106,7 @@ def quaternion_from_euler(angles: ArrayLike, seq: str) -> F64:
             return out
     a = _angles(angles, finite=False)
     flat = _rows(a, 1)
-    out, bad = K.quaternion_from_euler_rows(flat, *to_q)
+    out, bad = K.quaternion_from_euler_rows(flat, *to_q, np.empty((flat.shape[0], 4)))
     if bad >= 0:
         check_finite(a, "angles", "Euler angle triple")
     return out.reshape((*a.shape[:-1], 4))
@@ -132,10 +132,11 @@ def matrix_from_euler(angles: ArrayLike, seq: str) -> F64:
     """
     to_q, _ = _plan(seq)
     a = _angles(angles, finite=False)
-    q, bad = K.quaternion_from_euler_rows(_rows(a, 1), *to_q)
+    flat = _rows(a, 1)
+    q, bad = K.quaternion_from_euler_rows(flat, *to_q, np.empty((flat.shape[0], 4)))
     if bad >= 0:
         check_finite(a, "angles", "Euler angle triple")
-    R, _ = K.matrix_from_quaternion_rows(q)
+    R, _ = K.matrix_from_quaternion_rows(q, np.empty((q.shape[0], 3, 3)))
     return R.reshape((*a.shape[:-1], 3, 3))
 
 
@@ -185,7 +186,9 @@ def euler_from_quaternion(q: ArrayLike, seq: str, *, lock_tol: float = LOCK_TOL)
     _, from_q = _plan(seq)
     qa = _quat(q, finite=False)
     flat = _rows(qa, 1)
-    out, nlock, bad = K.euler_from_quaternion_rows(flat, *from_q, float(lock_tol))
+    out, nlock, bad = K.euler_from_quaternion_rows(
+        flat, *from_q, float(lock_tol), np.empty((flat.shape[0], 3))
+    )
     if bad >= 0:
         _explain_quaternion(flat, "q", bad, given=qa)
     _warn_lock(nlock, out.shape[0], lock_tol)
@@ -230,6 +233,8 @@ def euler_from_matrix(
     _, from_q = _plan(seq)
     Ra = _mat(R, finite=False)
     q = _shepperd(_rows(Ra, 2), validate, atol, "R")
-    out, nlock, _ = K.euler_from_quaternion_rows(q, *from_q, float(lock_tol))
+    out, nlock, _ = K.euler_from_quaternion_rows(
+        q, *from_q, float(lock_tol), np.empty((q.shape[0], 3))
+    )
     _warn_lock(nlock, out.shape[0], lock_tol)
     return out.reshape((*Ra.shape[:-2], 3))

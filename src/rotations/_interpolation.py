@@ -6,6 +6,8 @@ on column vectors; Euler angles in radians ordered as the sequence letters.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
@@ -69,7 +71,7 @@ def slerp(q0: ArrayLike, q1: ArrayLike, t: ArrayLike) -> F64:
     keeps the algebraic sign of ``q̂0`` at ``t = 0`` (it is not made canonical).
     """
     shape, (af, bf, tf) = _ends(q0, q1, t)
-    out, bad = K.slerp_rows(af, bf, tf)
+    out, bad = K.slerp_rows(af, bf, tf, np.empty((math.prod(shape), 4)))
     if bad >= 0:
         _explain_ends(af, bf, tf, bad)
     return out.reshape((*shape, 4))
@@ -99,7 +101,7 @@ def nlerp(q0: ArrayLike, q1: ArrayLike, t: ArrayLike) -> F64:
         If the blend is the zero quaternion (only for ``t`` outside ``[0, 1]``).
     """
     shape, (af, bf, tf) = _ends(q0, q1, t)
-    out, bad, kind = K.nlerp_rows(af, bf, tf)
+    out, bad, kind = K.nlerp_rows(af, bf, tf, np.empty((math.prod(shape), 4)))
     if bad >= 0:
         _explain_ends(af, bf, tf, bad)
         if kind == 1:

@@ -1,6 +1,8 @@
 """Compiled kernels: one loop per job, whose body is the formula as it reads.
 
-Every kernel takes C-contiguous float64 arrays flattened to ``(n, ...)`` rows and returns its
+Every kernel takes C-contiguous float64 arrays flattened to ``(n, ...)`` rows, and the output
+array(s) to fill (allocated by numpy, whose allocator asks the OS for huge pages: a large
+output allocated inside the kernel costs up to twice as much in page faults), and returns its
 result with ``bad``, the index of the first row it could not use (``-1`` when every row was
 fine): a zero or non-finite quaternion or axis, a non-finite input, a matrix that is not a
 rotation, or a result that overflowed. The kernels never raise; the public functions turn
@@ -36,6 +38,9 @@ PI = math.pi
 HALF_PI = 0.5 * math.pi
 TAU = 2.0 * math.pi
 INV_TAU = 1.0 / TAU
+
+#: Rows per block of the kernels that vectorise an inner loop of plain arithmetic.
+BLOCK = 256
 
 # numba types of the signatures. Inputs are declared read-only: a writable array converts
 # to that type, so read-only inputs (broadcast views, say) need no second compilation.
@@ -108,6 +113,28 @@ def atan2(y: float, x: float) -> float:
     if x < 0.0 or (x == 0.0 and math.copysign(1.0, x) < 0.0):
         r = PI - r
     return math.copysign(r, y)
+
+
+# Taylor coefficients of sin x = x (1 + c1 x^2 + c2 x^4 + ...), through x^21: on |x| <= π/2
+# the first term left out is below 1.2e-18, so the error is that of the rounding (~1 ulp).
+_SIN = tuple((-1.0) ** k / math.factorial(2 * k + 1) for k in range(1, 11))
+
+
+@kernel(S(S))
+def sin_half_pi(x: float) -> float:
+    """``sin x`` for ``|x| <= π/2`` by its Taylor series (plain arithmetic, so it vectorises)."""
+    z = x * x
+    p = _SIN[9]
+    p = p * z + _SIN[8]
+    p = p * z + _SIN[7]
+    p = p * z + _SIN[6]
+    p = p * z + _SIN[5]
+    p = p * z + _SIN[4]
+    p = p * z + _SIN[3]
+    p = p * z + _SIN[2]
+    p = p * z + _SIN[1]
+    p = p * z + _SIN[0]
+    return x + x * (z * p)
 
 
 @kernel(F4(S, S, S, S, S, S, S, S))
@@ -221,24 +248,17 @@ def elementary(axis, angle):  # type: ignore[no-untyped-def]
     return c, s if axis == 0 else 0.0, s if axis == 1 else 0.0, s if axis == 2 else 0.0
 
 
-@kernel(I(I, I, I))
-def rows3(a, b, c):  # type: ignore[no-untyped-def]
-    """Broadcast length of three operands that have one row or ``n`` rows each."""
-    return 0 if min(min(a, b), c) == 0 else max(max(a, b), c)
-
-
 # --------------------------------------------------------------------------------------------
 # Quaternion algebra
 # --------------------------------------------------------------------------------------------
 
 
-@kernel(nt.Tuple((O2, I))(A2, A2))
-def multiply_rows(p, q):  # type: ignore[no-untyped-def]
+@kernel(nt.Tuple((O2, I))(A2, A2, O2))
+def multiply_rows(p, q, out):  # type: ignore[no-untyped-def]
     """Hamilton products ``p[i] q[i]``; ``bad`` is the first row with a non-finite entry."""
-    n = 0 if min(p.shape[0], q.shape[0]) == 0 else max(p.shape[0], q.shape[0])
+    n = out.shape[0]
     sp = 1 if p.shape[0] > 1 else 0
     sq = 1 if q.shape[0] > 1 else 0
-    out = np.empty((n, 4))
     for i in range(n):
         a, b = i * sp, i * sq
         w, x, y, z = hamilton(
@@ -267,11 +287,10 @@ def multiply_one(p, q):  # type: ignore[no-untyped-def]
     return out, 0 if (w - w) + (x - x) + (y - y) + (z - z) != 0.0 else -1
 
 
-@kernel(nt.Tuple((O2, I))(A2))
-def normalize_rows(v):  # type: ignore[no-untyped-def]
+@kernel(nt.Tuple((O2, I))(A2, O2))
+def normalize_rows(v, out):  # type: ignore[no-untyped-def]
     """``v[i] / |v[i]|`` for rows of any width; ``bad``: first zero or non-finite row."""
     n, m = v.shape
-    out = np.empty((n, m))
     for i in range(n):
         n2 = 0.0
         for j in range(m):
@@ -293,11 +312,10 @@ def normalize_rows(v):  # type: ignore[no-untyped-def]
     return out, -1
 
 
-@kernel(nt.Tuple((O2, I))(A2))
-def inverse_rows(q):  # type: ignore[no-untyped-def]
+@kernel(nt.Tuple((O2, I))(A2, O2))
+def inverse_rows(q, out):  # type: ignore[no-untyped-def]
     """``q^-1 = conj(q) / |q|^2`` (for rescaled rows ``conj(q/m) / (|q/m|^2 m)``)."""
     n = q.shape[0]
-    out = np.empty((n, 4))
     for i in range(n):
         w, x, y, z = q[i, 0], q[i, 1], q[i, 2], q[i, 3]
         n2 = w * w + x * x + y * y + z * z
@@ -319,14 +337,13 @@ def inverse_rows(q):  # type: ignore[no-untyped-def]
 # --------------------------------------------------------------------------------------------
 
 
-@kernel(nt.Tuple((O2, I))(V1, A2))
-def rotate_by_one(q, v):  # type: ignore[no-untyped-def]
+@kernel(nt.Tuple((O2, I))(V1, A2, O2))
+def rotate_by_one(q, v, out):  # type: ignore[no-untyped-def]
     """``R(q) v[i]`` for one quaternion and many vectors: the matrix once, then ``R v``.
 
     ``bad == -2``: ``q`` is zero or non-finite; ``bad = i``: ``R v[i]`` is not finite.
     """
     n = v.shape[0]
-    out = np.empty((n, 3))
     w, x, y, z, n2 = scaled4(q[0], q[1], q[2], q[3])
     if n2 < 0.0:
         return out, -2
@@ -344,13 +361,12 @@ def rotate_by_one(q, v):  # type: ignore[no-untyped-def]
     return out, -1
 
 
-@kernel(nt.Tuple((O2, I))(A2, A2))
-def rotate_rows(q, v):  # type: ignore[no-untyped-def]
+@kernel(nt.Tuple((O2, I))(A2, A2, O2))
+def rotate_rows(q, v, out):  # type: ignore[no-untyped-def]
     """``q[i] v[i] q[i]^-1``, one rotation per vector (either side may have one row)."""
-    n = 0 if min(q.shape[0], v.shape[0]) == 0 else max(q.shape[0], v.shape[0])
+    n = out.shape[0]
     sq = 1 if q.shape[0] > 1 else 0
     sv = 1 if v.shape[0] > 1 else 0
-    out = np.empty((n, 3))
     for i in range(n):
         a, b = i * sq, i * sv
         w, x, y, z, n2 = scaled4(q[a, 0], q[a, 1], q[a, 2], q[a, 3])
@@ -386,11 +402,10 @@ def rotate_one(q, v):  # type: ignore[no-untyped-def]
 # --------------------------------------------------------------------------------------------
 
 
-@kernel(nt.Tuple((O3, I))(A2))
-def matrix_from_quaternion_rows(q):  # type: ignore[no-untyped-def]
+@kernel(nt.Tuple((O3, I))(A2, O3))
+def matrix_from_quaternion_rows(q, out):  # type: ignore[no-untyped-def]
     """``R(q[i])``; ``bad``: first zero or non-finite quaternion."""
     n = q.shape[0]
-    out = np.empty((n, 3, 3))
     for i in range(n):
         w, x, y, z, n2 = scaled4(q[i, 0], q[i, 1], q[i, 2], q[i, 3])
         if n2 < 0.0:
@@ -428,15 +443,14 @@ def matrix_from_quaternion_one(q):  # type: ignore[no-untyped-def]
     return out, -1
 
 
-@kernel(nt.Tuple((O2, I))(A3, B, S))
-def quaternion_from_matrix_rows(R, validate, atol):  # type: ignore[no-untyped-def]
+@kernel(nt.Tuple((O2, I))(A3, B, S, O2))
+def quaternion_from_matrix_rows(R, validate, atol, out):  # type: ignore[no-untyped-def]
     """Shepperd quaternions of ``R[i]``, each first checked to be a rotation if ``validate``.
 
     The check: every entry of ``R^T R - I`` within ``atol`` and ``det R > 0`` (NaN fails it);
     without it, ``bad`` is the first row whose result is not finite.
     """
     n = R.shape[0]
-    out = np.empty((n, 4))
     for i in range(n):
         r00, r01, r02 = R[i, 0, 0], R[i, 0, 1], R[i, 0, 2]
         r10, r11, r12 = R[i, 1, 0], R[i, 1, 1], R[i, 1, 2]
@@ -471,13 +485,12 @@ def quaternion_from_matrix_rows(R, validate, atol):  # type: ignore[no-untyped-d
 # --------------------------------------------------------------------------------------------
 
 
-@kernel(nt.Tuple((O2, I))(A2, A1))
-def quaternion_from_axis_angle_rows(axis, angle):  # type: ignore[no-untyped-def]
+@kernel(nt.Tuple((O2, I))(A2, A1, O2))
+def quaternion_from_axis_angle_rows(axis, angle, out):  # type: ignore[no-untyped-def]
     """``(cos(θ/2), sin(θ/2) n/|n|)``, canonical sign; ``bad``: zero/non-finite axis or angle."""
-    n = 0 if min(axis.shape[0], angle.shape[0]) == 0 else max(axis.shape[0], angle.shape[0])
+    n = out.shape[0]
     sa = 1 if axis.shape[0] > 1 else 0
     st = 1 if angle.shape[0] > 1 else 0
-    out = np.empty((n, 4))
     for i in range(n):
         a = i * sa
         nx, ny, nz = axis[a, 0], axis[a, 1], axis[a, 2]
@@ -496,12 +509,10 @@ def quaternion_from_axis_angle_rows(axis, angle):  # type: ignore[no-untyped-def
     return out, -1
 
 
-@kernel(nt.Tuple((O2, O1, I))(A2))
-def axis_angle_from_quaternion_rows(q):  # type: ignore[no-untyped-def]
+@kernel(nt.Tuple((O2, O1, I))(A2, O2, O1))
+def axis_angle_from_quaternion_rows(q, axis, angle):  # type: ignore[no-untyped-def]
     """Unit axis and angle ``2 atan2(|v|, w)`` in ``[0, π]`` (axis ``e_x`` for angle 0)."""
     n = q.shape[0]
-    axis = np.empty((n, 3))
-    angle = np.empty(n)
     for i in range(n):
         w, x, y, z, n2 = scaled4(q[i, 0], q[i, 1], q[i, 2], q[i, 3])
         if n2 < 0.0:
@@ -521,11 +532,10 @@ def axis_angle_from_quaternion_rows(q):  # type: ignore[no-untyped-def]
     return axis, angle, -1
 
 
-@kernel(nt.Tuple((O2, I))(A2))
-def quaternion_from_rotation_vector_rows(r):  # type: ignore[no-untyped-def]
+@kernel(nt.Tuple((O2, I))(A2, O2))
+def quaternion_from_rotation_vector_rows(r, out):  # type: ignore[no-untyped-def]
     """``(cos(θ/2), sin(θ/2)/θ r)`` with ``θ = |r|`` (Taylor series below 1e-4), canonical."""
     n = r.shape[0]
-    out = np.empty((n, 4))
     for i in range(n):
         rx, ry, rz = r[i, 0], r[i, 1], r[i, 2]
         theta = norm3(rx, ry, rz)
@@ -545,11 +555,10 @@ def quaternion_from_rotation_vector_rows(r):  # type: ignore[no-untyped-def]
     return out, -1
 
 
-@kernel(nt.Tuple((O2, I))(A2))
-def rotation_vector_from_quaternion_rows(q):  # type: ignore[no-untyped-def]
+@kernel(nt.Tuple((O2, I))(A2, O2))
+def rotation_vector_from_quaternion_rows(q, out):  # type: ignore[no-untyped-def]
     """``θ v/|v|`` with ``θ = 2 atan2(|v|, w)`` in ``[0, π]`` (series for ``|v| < 1e-6``)."""
     n = q.shape[0]
-    out = np.empty((n, 3))
     for i in range(n):
         w, x, y, z, n2 = scaled4(q[i, 0], q[i, 1], q[i, 2], q[i, 3])
         if n2 < 0.0:
@@ -572,8 +581,8 @@ def rotation_vector_from_quaternion_rows(q):  # type: ignore[no-untyped-def]
 # --------------------------------------------------------------------------------------------
 
 
-@kernel(nt.Tuple((O2, I))(A2, I, I, I, I, I, I))
-def quaternion_from_euler_rows(ang, e0, e1, e2, c0, c1, c2):  # type: ignore[no-untyped-def]
+@kernel(nt.Tuple((O2, I))(A2, I, I, I, I, I, I, O2))
+def quaternion_from_euler_rows(ang, e0, e1, e2, c0, c1, c2, out):  # type: ignore[no-untyped-def]
     """``q = q_e0(θ_c0) q_e1(θ_c1) q_e2(θ_c2)``: three elementary turns, multiplied.
 
     Intrinsic ``"ABC"`` with angles ``(a, b, c)`` is ``q_A(a) q_B(b) q_C(c)``; extrinsic
@@ -581,7 +590,6 @@ def quaternion_from_euler_rows(ang, e0, e1, e2, c0, c1, c2):  # type: ignore[no-
     columns ``c`` in product order. The result has the canonical sign.
     """
     n = ang.shape[0]
-    out = np.empty((n, 4))
     for i in range(n):
         aw, ax, ay, az = elementary(e0, ang[i, c0])
         bw, bx, by, bz = elementary(e1, ang[i, c1])
@@ -615,8 +623,8 @@ def quaternion_from_euler_one(ang, e0, e1, e2, c0, c1, c2):  # type: ignore[no-u
     return out, 0 if w - w != 0.0 else -1
 
 
-@kernel(nt.Tuple((O2, I, I))(A2, I, I, I, B, B, S))
-def euler_from_quaternion_rows(q, i, j, k, symmetric, extrinsic, lock_tol):  # type: ignore[no-untyped-def]
+@kernel(nt.Tuple((O2, I, I))(A2, I, I, I, B, B, S, O2))
+def euler_from_quaternion_rows(q, i, j, k, symmetric, extrinsic, lock_tol, out):  # type: ignore[no-untyped-def]
     """Euler angles by Bernardes & Viollet (2022), the method of scipy.
 
     ``(i, j, k)`` are the extrinsic axis order (``k`` the third axis for a proper sequence).
@@ -625,45 +633,61 @@ def euler_from_quaternion_rows(q, i, j, k, symmetric, extrinsic, lock_tol):  # t
     ``θ+ = atan2(b, a)``, ``θ- = atan2(d, c)``. At gimbal lock (middle angle within
     ``lock_tol`` of 0 or π) the third angle is 0 and the first carries the rotation.
     Returns the angles, the number of locked rows, and ``bad``.
+
+    The rows go in blocks of :data:`BLOCK`: gather ``(a, b, c, d)``, then the three
+    arctangents in a loop of plain arithmetic that the compiler vectorises, then the
+    gimbal-lock rule and the wrap to ``[-π, π]``.
     """
     n = q.shape[0]
-    out = np.empty((n, 3))
     sign = (i - j) * (j - k) * (k - i) // 2
     first_col = 0 if extrinsic else 2
     third_col = 2 if extrinsic else 0
+    qa = np.empty(BLOCK)
+    qb = np.empty(BLOCK)
+    qc = np.empty(BLOCK)
+    qd = np.empty(BLOCK)
     nlock = 0
-    for r in range(n):
-        w, x, y, z, n2 = scaled4(q[r, 0], q[r, 1], q[r, 2], q[r, 3])
-        if n2 < 0.0:
-            return out, nlock, r
-        qi = x if i == 0 else (y if i == 1 else z)
-        qj = x if j == 0 else (y if j == 1 else z)
-        qk = x if k == 0 else (y if k == 1 else z)
-        if symmetric:
-            a, b, c, d = w, qi, qj, qk * sign
-        else:
-            a, b, c, d = w - qj, qi + qk * sign, qj + w, qk * sign - qi
-        hs = atan2(b, a)
-        hd = atan2(d, c)
-        mid = 2.0 * atan2(math.sqrt(c * c + d * d), math.sqrt(a * a + b * b))
-        first = hs - hd
-        third = hs + hd
-        if mid <= lock_tol or mid >= PI - lock_tol:
-            nlock += 1
-            if mid <= lock_tol:
-                locked = 2.0 * hs
+    for start in range(0, n, BLOCK):
+        m = min(BLOCK, n - start)
+        for t in range(m):
+            r = start + t
+            w, qi, qj, qk = q[r, 0], q[r, 1 + i], q[r, 1 + j], q[r, 1 + k]
+            n2 = w * w + qi * qi + qj * qj + qk * qk
+            if not (NORM2_LO < n2 < NORM2_HI):  # rescale (angles do not depend on |q|)
+                big = max(max(abs(w), abs(qi)), max(abs(qj), abs(qk)))
+                if n2 != n2 or not (0.0 < big < INF):
+                    return out, nlock, r
+                w, qi, qj, qk = w / big, qi / big, qj / big, qk / big
+            if symmetric:
+                qa[t], qb[t], qc[t], qd[t] = w, qi, qj, qk * sign
             else:
-                locked = -2.0 * hd if extrinsic else 2.0 * hd
-            if extrinsic:
-                first, third = locked, 0.0
-            else:
-                first, third = 0.0, locked
-        if not symmetric:
-            third = third * sign
-            mid -= HALF_PI
-        out[r, first_col] = first - np.rint(first * INV_TAU) * TAU
-        out[r, third_col] = third - np.rint(third * INV_TAU) * TAU
-        out[r, 1] = mid
+                qa[t], qb[t], qc[t], qd[t] = w - qj, qi + qk * sign, qj + w, qk * sign - qi
+        for t in range(m):
+            a, b, c, d = qa[t], qb[t], qc[t], qd[t]
+            qa[t] = atan2(b, a)  # θ+
+            qb[t] = atan2(d, c)  # θ-
+            qc[t] = 2.0 * atan2(math.sqrt(c * c + d * d), math.sqrt(a * a + b * b))
+        for t in range(m):
+            hs, hd, mid = qa[t], qb[t], qc[t]
+            first = hs - hd
+            third = hs + hd
+            if mid <= lock_tol or mid >= PI - lock_tol:
+                nlock += 1
+                if mid <= lock_tol:
+                    locked = 2.0 * hs
+                else:
+                    locked = -2.0 * hd if extrinsic else 2.0 * hd
+                if extrinsic:
+                    first, third = locked, 0.0
+                else:
+                    first, third = 0.0, locked
+            if not symmetric:
+                third = third * sign
+                mid -= HALF_PI
+            r = start + t
+            out[r, first_col] = first - np.rint(first * INV_TAU) * TAU
+            out[r, third_col] = third - np.rint(third * INV_TAU) * TAU
+            out[r, 1] = mid
     return out, nlock, -1
 
 
@@ -672,58 +696,85 @@ def euler_from_quaternion_rows(q, i, j, k, symmetric, extrinsic, lock_tol):  # t
 # --------------------------------------------------------------------------------------------
 
 
-@kernel(nt.Tuple((O2, I))(A2, A2, A1))
-def slerp_rows(q0, q1, t):  # type: ignore[no-untyped-def]
+@kernel(nt.Tuple((O2, I))(A2, A2, A1, O2))
+def slerp_rows(q0, q1, t, out):  # type: ignore[no-untyped-def]
     """``sin((1-t)Ω)/sin Ω a + sin(tΩ)/sin Ω σb`` on the shorter arc, ``a, b`` the unit ends.
 
     ``Ω = 2 atan2(|a - σb|, |a + σb|)`` (accurate for nearby ends) and
     ``sin Ω = |a - σb| |a + σb| / 2``; for ``Ω = 0`` the weights are ``1 - t`` and ``t``.
+    Rows go in blocks of :data:`BLOCK`: the unit ends first, then the weights in a loop of
+    plain arithmetic that the compiler vectorises (``Ω <= π/2``, so for ``t`` in ``[0, 1]``
+    both sines take the series of :func:`sin_half_pi`), then the blend.
     """
-    n = rows3(q0.shape[0], q1.shape[0], t.shape[0])
+    n = out.shape[0]
     s0 = 1 if q0.shape[0] > 1 else 0
     s1 = 1 if q1.shape[0] > 1 else 0
     st = 1 if t.shape[0] > 1 else 0
-    out = np.empty((n, 4))
-    for i in range(n):
-        r0, r1 = i * s0, i * s1
-        aw, ax, ay, az, na = scaled4(q0[r0, 0], q0[r0, 1], q0[r0, 2], q0[r0, 3])
-        bw, bx, by, bz, nb = scaled4(q1[r1, 0], q1[r1, 1], q1[r1, 2], q1[r1, 3])
-        tt = t[i * st]
-        if na < 0.0 or nb < 0.0 or tt - tt != 0.0:
-            return out, i
-        fa = 1.0 / math.sqrt(na)
-        fb = 1.0 / math.sqrt(nb)
-        aw, ax, ay, az = aw * fa, ax * fa, ay * fa, az * fa
-        if aw * bw + ax * bx + ay * by + az * bz < 0.0:
-            fb = -fb
-        bw, bx, by, bz = bw * fb, bx * fb, by * fb, bz * fb
-        dw, dx, dy, dz = aw - bw, ax - bx, ay - by, az - bz
-        sw, sx, sy, sz = aw + bw, ax + bx, ay + by, az + bz
-        chord = math.sqrt(dw * dw + dx * dx + dy * dy + dz * dz)
-        other = math.sqrt(sw * sw + sx * sx + sy * sy + sz * sz)
-        omega = 2.0 * atan2(chord, other)
-        sin_omega = 0.5 * chord * other
-        if sin_omega == 0.0:
-            wa, wb = 1.0 - tt, tt
-        else:
-            tw = tt * omega
-            wa = math.sin(omega - tw) / sin_omega
-            wb = math.sin(tw) / sin_omega
-        out[i, 0] = wa * aw + wb * bw
-        out[i, 1] = wa * ax + wb * bx
-        out[i, 2] = wa * ay + wb * by
-        out[i, 3] = wa * az + wb * bz
+    ends = np.empty((8, BLOCK))  # a and σb, one component per row
+    chord = np.empty(BLOCK)
+    other = np.empty(BLOCK)
+    tb = np.empty(BLOCK)
+    wa = np.empty(BLOCK)
+    wb = np.empty(BLOCK)
+    for start in range(0, n, BLOCK):
+        m = min(BLOCK, n - start)
+        inside = True
+        for k in range(m):
+            i = start + k
+            r0, r1 = i * s0, i * s1
+            aw, ax, ay, az, na = scaled4(q0[r0, 0], q0[r0, 1], q0[r0, 2], q0[r0, 3])
+            bw, bx, by, bz, nb = scaled4(q1[r1, 0], q1[r1, 1], q1[r1, 2], q1[r1, 3])
+            tt = t[i * st]
+            if na < 0.0 or nb < 0.0 or tt - tt != 0.0:
+                return out, i
+            inside = inside and 0.0 <= tt <= 1.0
+            fa = 1.0 / math.sqrt(na)
+            fb = 1.0 / math.sqrt(nb)
+            aw, ax, ay, az = aw * fa, ax * fa, ay * fa, az * fa
+            if aw * bw + ax * bx + ay * by + az * bz < 0.0:
+                fb = -fb
+            bw, bx, by, bz = bw * fb, bx * fb, by * fb, bz * fb
+            dw, dx, dy, dz = aw - bw, ax - bx, ay - by, az - bz
+            sw, sx, sy, sz = aw + bw, ax + bx, ay + by, az + bz
+            chord[k] = math.sqrt(dw * dw + dx * dx + dy * dy + dz * dz)
+            other[k] = math.sqrt(sw * sw + sx * sx + sy * sy + sz * sz)
+            ends[0, k], ends[1, k], ends[2, k], ends[3, k] = aw, ax, ay, az
+            ends[4, k], ends[5, k], ends[6, k], ends[7, k] = bw, bx, by, bz
+            tb[k] = tt
+        if inside:
+            for k in range(m):
+                omega = 2.0 * atan2(chord[k], other[k])
+                sin_omega = 0.5 * chord[k] * other[k]
+                tw = tb[k] * omega
+                if sin_omega == 0.0:
+                    wa[k], wb[k] = 1.0 - tb[k], tb[k]
+                else:
+                    wa[k] = sin_half_pi(omega - tw) / sin_omega
+                    wb[k] = sin_half_pi(tw) / sin_omega
+        else:  # extrapolation: any angle
+            for k in range(m):
+                omega = 2.0 * atan2(chord[k], other[k])
+                sin_omega = 0.5 * chord[k] * other[k]
+                tw = tb[k] * omega
+                if sin_omega == 0.0:
+                    wa[k], wb[k] = 1.0 - tb[k], tb[k]
+                else:
+                    wa[k] = math.sin(omega - tw) / sin_omega
+                    wb[k] = math.sin(tw) / sin_omega
+        for k in range(m):
+            i = start + k
+            for c in range(4):
+                out[i, c] = wa[k] * ends[c, k] + wb[k] * ends[4 + c, k]
     return out, -1
 
 
-@kernel(nt.Tuple((O2, I, I))(A2, A2, A1))
-def nlerp_rows(q0, q1, t):  # type: ignore[no-untyped-def]
+@kernel(nt.Tuple((O2, I, I))(A2, A2, A1, O2))
+def nlerp_rows(q0, q1, t, out):  # type: ignore[no-untyped-def]
     """``normalize((1 - t) a + t σ b)``; ``bad``: a zero end (kind 0) or a zero blend (kind 1)."""
-    n = rows3(q0.shape[0], q1.shape[0], t.shape[0])
+    n = out.shape[0]
     s0 = 1 if q0.shape[0] > 1 else 0
     s1 = 1 if q1.shape[0] > 1 else 0
     st = 1 if t.shape[0] > 1 else 0
-    out = np.empty((n, 4))
     for i in range(n):
         r0, r1 = i * s0, i * s1
         aw, ax, ay, az, na = scaled4(q0[r0, 0], q0[r0, 1], q0[r0, 2], q0[r0, 3])
@@ -759,6 +810,11 @@ def _c(a: F64) -> F64:
     return np.ascontiguousarray(a, dtype=np.float64)
 
 
+def _n(a: int, b: int) -> int:
+    """Rows of the broadcast of ``a`` rows with ``b`` rows (each 1 or n)."""
+    return 0 if min(a, b) == 0 else max(a, b)
+
+
 def norm2_cols(q: F64) -> F64:
     """Squared norm of each row of a ``(k, 4)`` (or ``(k, 3)``) block."""
     with np.errstate(over="ignore", under="ignore"):
@@ -780,7 +836,8 @@ def robust_norm(v: F64) -> F64:
 
 def multiply(p: F64, q: F64) -> F64:
     """Hamilton product of ``(n, 4)`` arrays, row by row."""
-    out, bad = multiply_rows(_c(p), _c(q))
+    pc, qc = _c(p), _c(q)
+    out, bad = multiply_rows(pc, qc, np.empty((_n(len(pc), len(qc)), 4)))
     if bad >= 0:
         check_finite(p, "p", "quaternion")
         check_finite(q, "q", "quaternion")
@@ -790,7 +847,7 @@ def multiply(p: F64, q: F64) -> F64:
 def normalize(q: F64, name: str = "q", what: str = "quaternion") -> F64:
     """Unit rows of a ``(n, m)`` array of non-zero vectors."""
     flat = _c(q)
-    out, bad = normalize_rows(flat)
+    out, bad = normalize_rows(flat, np.empty(flat.shape))
     if bad >= 0:
         check_finite(flat, name, what)
         raise_zero(name, what, bad)
@@ -800,7 +857,7 @@ def normalize(q: F64, name: str = "q", what: str = "quaternion") -> F64:
 def matrix_from_quaternion(q: F64, name: str = "q") -> F64:
     """Rotation matrices ``(n, 3, 3)`` of non-zero quaternions ``(n, 4)``."""
     flat = _c(q)
-    out, bad = matrix_from_quaternion_rows(flat)
+    out, bad = matrix_from_quaternion_rows(flat, np.empty((len(flat), 3, 3)))
     if bad >= 0:
         check_finite(flat, name, "quaternion")
         raise_zero(name, "quaternion", bad)
@@ -810,7 +867,7 @@ def matrix_from_quaternion(q: F64, name: str = "q") -> F64:
 def rotate(q: F64, v: F64, name: str = "q") -> F64:
     """Rotate ``v[i]`` (``(n, 3)``) by non-zero quaternion ``q[i]`` (``(n, 4)``)."""
     qf, vf = _c(q), _c(v)
-    out, bad = rotate_rows(qf, vf)
+    out, bad = rotate_rows(qf, vf, np.empty((_n(len(qf), len(vf)), 3)))
     if bad >= 0:
         check_finite(qf, name, "quaternion")
         check_finite(vf, "v", "vector")

@@ -132,7 +132,7 @@ def matrix_from_quaternion(q: ArrayLike) -> F64:
             return out
     qa = _quat(q, finite=False)
     flat = _rows(qa, 1)
-    out, bad = K.matrix_from_quaternion_rows(flat)
+    out, bad = K.matrix_from_quaternion_rows(flat, np.empty((flat.shape[0], 3, 3)))
     if bad >= 0:
         _explain_quaternion(flat, "q", bad, given=qa)
     return out.reshape((*qa.shape[:-1], 3, 3))
@@ -176,7 +176,9 @@ def _check_rotation_block(Rb: F64, offset: int, atol: float, name: str) -> None:
 
 def _shepperd(R: F64, validate: bool, atol: float, name: str) -> F64:
     """Canonical unit quaternions of C-contiguous ``(n, 3, 3)`` rotation matrices."""
-    out, bad = K.quaternion_from_matrix_rows(R, bool(validate), float(atol))
+    out, bad = K.quaternion_from_matrix_rows(
+        R, bool(validate), float(atol), np.empty((R.shape[0], 4))
+    )
     if bad >= 0:
         check_finite(R, name, "matrix")
         if validate:

@@ -7,6 +7,8 @@ a non-zero ``q`` acts on column vectors as the active rotation
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
@@ -149,7 +151,7 @@ def quaternion_multiply(p: ArrayLike, q: ArrayLike) -> F64:
     pa = _quat(p, "p", finite=False)
     qa = _quat(q, "q", finite=False)
     shape, (pf, qf) = _pair([(pa, 1, "p"), (qa, 1, "q")])
-    out, bad = K.multiply_rows(pf, qf)
+    out, bad = K.multiply_rows(pf, qf, np.empty((math.prod(shape), 4)))
     if bad >= 0:
         check_finite(pa, "p", "quaternion")
         check_finite(qa, "q", "quaternion")
@@ -240,7 +242,7 @@ def quaternion_normalize(q: ArrayLike) -> F64:
     """
     qa = _quat(q, finite=False)
     flat = _rows(qa, 1)
-    out, bad = K.normalize_rows(flat)
+    out, bad = K.normalize_rows(flat, np.empty(flat.shape))
     if bad >= 0:
         _explain_quaternion(flat, "q", bad, given=qa)
     return out.reshape(qa.shape)
@@ -267,7 +269,7 @@ def quaternion_inverse(q: ArrayLike) -> F64:
     """
     qa = _quat(q, finite=False)
     flat = _rows(qa, 1)
-    out, bad = K.inverse_rows(flat)
+    out, bad = K.inverse_rows(flat, np.empty(flat.shape))
     if bad >= 0:
         _explain_quaternion(flat, "q", bad, given=qa)
     return out.reshape(qa.shape)
@@ -332,7 +334,8 @@ def rotate_vectors(q: ArrayLike, v: ArrayLike) -> F64:
         lead = broadcast_leads([qa.shape[:-1], va.shape[:-1]], ["q", "v"])
         qf = qa.reshape(4)
         vb = va if va.shape[:-1] == lead else np.broadcast_to(va, (*lead, 3))
-        out, bad = K.rotate_by_one(qf, _rows(vb, 1))
+        vf = _rows(vb, 1)
+        out, bad = K.rotate_by_one(qf, vf, np.empty(vf.shape))
         if bad != -1:
             check_finite(qa, "q", "quaternion")
             if bad == -2:
@@ -341,7 +344,7 @@ def rotate_vectors(q: ArrayLike, v: ArrayLike) -> F64:
             K.raise_overflow("v")
         return out.reshape((*lead, 3))
     shape, (qf, vf) = _pair([(qa, 1, "q"), (va, 1, "v")])
-    out, bad = K.rotate_rows(qf, vf)
+    out, bad = K.rotate_rows(qf, vf, np.empty((math.prod(shape), 3)))
     if bad >= 0:
         check_finite(qa, "q", "quaternion")
         check_finite(va, "v", "vector")
@@ -379,7 +382,7 @@ def quaternion_from_axis_angle(axis: ArrayLike, angle: ArrayLike) -> F64:
     ax = _vec(axis, "axis", "rotation axis", finite=False)
     an = _scalar(angle, "angle", "angle", finite=False)
     shape, (af, tf) = _pair([(ax, 1, "axis"), (an, 0, "angle")])
-    out, bad = K.quaternion_from_axis_angle_rows(af, tf)
+    out, bad = K.quaternion_from_axis_angle_rows(af, tf, np.empty((math.prod(shape), 4)))
     if bad >= 0:
         check_finite(ax, "axis", "rotation axis")
         check_finite(an, "angle", "angle")
@@ -414,7 +417,8 @@ def axis_angle_from_quaternion(q: ArrayLike) -> tuple[F64, F64]:
     """
     qa = _quat(q, finite=False)
     flat = _rows(qa, 1)
-    axis, angle, bad = K.axis_angle_from_quaternion_rows(flat)
+    n = flat.shape[0]
+    axis, angle, bad = K.axis_angle_from_quaternion_rows(flat, np.empty((n, 3)), np.empty(n))
     if bad >= 0:
         _explain_quaternion(flat, "q", bad, given=qa)
     lead = qa.shape[:-1]
@@ -444,7 +448,7 @@ def quaternion_from_rotation_vector(rotvec: ArrayLike) -> F64:
     """
     r = _vec(rotvec, "rotvec", "rotation vector", finite=False)
     flat = _rows(r, 1)
-    out, bad = K.quaternion_from_rotation_vector_rows(flat)
+    out, bad = K.quaternion_from_rotation_vector_rows(flat, np.empty((flat.shape[0], 4)))
     if bad >= 0:
         check_finite(r, "rotvec", "rotation vector")
     return out.reshape((*r.shape[:-1], 4))
@@ -466,7 +470,7 @@ def rotation_vector_from_quaternion(q: ArrayLike) -> F64:
     """
     qa = _quat(q, finite=False)
     flat = _rows(qa, 1)
-    out, bad = K.rotation_vector_from_quaternion_rows(flat)
+    out, bad = K.rotation_vector_from_quaternion_rows(flat, np.empty((flat.shape[0], 3)))
     if bad >= 0:
         _explain_quaternion(flat, "q", bad, given=qa)
     return out.reshape((*qa.shape[:-1], 3))

@@ -93,5 +93,6 @@ def random_rotation_matrix(
         As :func:`random_quaternion`.
     """
     q = random_quaternion(n, rng)
-    R, _ = K.matrix_from_quaternion_rows(q.reshape(-1, 4))
+    flat = q.reshape(-1, 4)
+    R, _ = K.matrix_from_quaternion_rows(flat, np.empty((flat.shape[0], 3, 3)))
     return R.reshape((*q.shape[:-1], 3, 3))
