@@ -18,3 +18,10 @@ def test_harness_runs_at_small_n() -> None:
         assert r["project_ns"] > 0 and r["anchor_ns"] > 0 and r["ratio"] > 0
     table = _harness.format_table(rows)
     assert "PASS" in table or "MISS" in table
+
+
+def test_single_rotation_ops_run_and_are_judged() -> None:
+    ops = _harness.single_ops(calls=3)
+    rows = _harness.measure(ops, n=1, repeats=1)
+    assert [r["n"] for r in rows] == [1] * len(ops)
+    assert all(r["ratio"] > 0 and isinstance(r["passed"], bool) for r in rows)

@@ -101,8 +101,8 @@ def quaternion_from_euler(angles: ArrayLike, seq: str) -> F64:
     """
     to_q, _ = _plan(seq)
     if is_vector(angles, 3):
-        out, bad = K.quaternion_from_euler_one(angles, *to_q)
-        if bad < 0:
+        out = np.empty(4)
+        if K.quaternion_from_euler_one(angles, *to_q, out) < 0:
             return out
     a = _angles(angles, finite=False)
     flat = _rows(a, 1)

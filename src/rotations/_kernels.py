@@ -255,36 +255,55 @@ def elementary(axis, angle):  # type: ignore[no-untyped-def]
 
 @kernel(nt.Tuple((O2, I))(A2, A2, O2))
 def multiply_rows(p, q, out):  # type: ignore[no-untyped-def]
-    """Hamilton products ``p[i] q[i]``; ``bad`` is the first row with a non-finite entry."""
+    """Hamilton products ``p[i] q[i]``; ``bad`` is the first row with a non-finite entry.
+
+    ``x - x`` is 0 for finite ``x`` and NaN otherwise, and a non-finite factor always leaves
+    a non-finite entry in the product, so counting non-finite products checks the inputs
+    too; the count (rather than an early exit) keeps the loop vectorisable.
+    """
     n = out.shape[0]
-    sp = 1 if p.shape[0] > 1 else 0
-    sq = 1 if q.shape[0] > 1 else 0
-    for i in range(n):
-        a, b = i * sp, i * sq
-        w, x, y, z = hamilton(
-            p[a, 0], p[a, 1], p[a, 2], p[a, 3], q[b, 0], q[b, 1], q[b, 2], q[b, 3]
-        )
-        out[i, 0] = w
-        out[i, 1] = x
-        out[i, 2] = y
-        out[i, 3] = z
-        # x - x is 0 for finite x, NaN otherwise; a non-finite factor always leaves a
-        # non-finite entry in the product, so this checks the inputs too
-        if (w - w) + (x - x) + (y - y) + (z - z) != 0.0:
-            return out, i
+    nonfinite = 0
+    if p.shape[0] == n and q.shape[0] == n:
+        for i in range(n):
+            w, x, y, z = hamilton(
+                p[i, 0], p[i, 1], p[i, 2], p[i, 3], q[i, 0], q[i, 1], q[i, 2], q[i, 3]
+            )
+            out[i, 0] = w
+            out[i, 1] = x
+            out[i, 2] = y
+            out[i, 3] = z
+            nonfinite += (w - w) + (x - x) + (y - y) + (z - z) != 0.0
+    else:  # one of them is a single row, used for every i
+        sp = 1 if p.shape[0] > 1 else 0
+        sq = 1 if q.shape[0] > 1 else 0
+        for i in range(n):
+            a, b = i * sp, i * sq
+            w, x, y, z = hamilton(
+                p[a, 0], p[a, 1], p[a, 2], p[a, 3], q[b, 0], q[b, 1], q[b, 2], q[b, 3]
+            )
+            out[i, 0] = w
+            out[i, 1] = x
+            out[i, 2] = y
+            out[i, 3] = z
+            nonfinite += (w - w) + (x - x) + (y - y) + (z - z) != 0.0
+    if nonfinite:
+        for i in range(n):
+            if (out[i, 0] - out[i, 0]) + (out[i, 1] - out[i, 1]) + (out[i, 2] - out[i, 2]) + (
+                out[i, 3] - out[i, 3]
+            ) != 0.0:
+                return out, i
     return out, -1
 
 
-@kernel(nt.Tuple((O1, I))(V1, V1))
-def multiply_one(p, q):  # type: ignore[no-untyped-def]
+@kernel(I(V1, V1, O1))
+def multiply_one(p, q, out):  # type: ignore[no-untyped-def]
     """The product of two single quaternions (the same formula as :func:`multiply_rows`)."""
-    out = np.empty(4)
     w, x, y, z = hamilton(p[0], p[1], p[2], p[3], q[0], q[1], q[2], q[3])
     out[0] = w
     out[1] = x
     out[2] = y
     out[3] = z
-    return out, 0 if (w - w) + (x - x) + (y - y) + (z - z) != 0.0 else -1
+    return 0 if (w - w) + (x - x) + (y - y) + (z - z) != 0.0 else -1
 
 
 @kernel(nt.Tuple((O2, I))(A2, O2))
@@ -382,19 +401,18 @@ def rotate_rows(q, v, out):  # type: ignore[no-untyped-def]
     return out, -1
 
 
-@kernel(nt.Tuple((O1, I))(V1, V1))
-def rotate_one(q, v):  # type: ignore[no-untyped-def]
+@kernel(I(V1, V1, O1))
+def rotate_one(q, v, out):  # type: ignore[no-untyped-def]
     """One vector by one quaternion (the formula of :func:`rotate_rows`)."""
-    out = np.empty(3)
     w, x, y, z, n2 = scaled4(q[0], q[1], q[2], q[3])
     if n2 < 0.0:
-        return out, 0
+        return 0
     f = 1.0 / math.sqrt(n2)
     ox, oy, oz, check = rotated(w * f, x * f, y * f, z * f, v[0], v[1], v[2])
     out[0] = ox
     out[1] = oy
     out[2] = oz
-    return out, 0 if check != 0.0 else -1
+    return 0 if check != 0.0 else -1
 
 
 # --------------------------------------------------------------------------------------------
@@ -423,13 +441,12 @@ def matrix_from_quaternion_rows(q, out):  # type: ignore[no-untyped-def]
     return out, -1
 
 
-@kernel(nt.Tuple((O2, I))(V1))
-def matrix_from_quaternion_one(q):  # type: ignore[no-untyped-def]
+@kernel(I(V1, O2))
+def matrix_from_quaternion_one(q, out):  # type: ignore[no-untyped-def]
     """``R(q)`` of a single quaternion."""
-    out = np.empty((3, 3))
     w, x, y, z, n2 = scaled4(q[0], q[1], q[2], q[3])
     if n2 < 0.0:
-        return out, 0
+        return 0
     r00, r01, r02, r10, r11, r12, r20, r21, r22 = matrix_entries(w, x, y, z, n2)
     out[0, 0] = r00
     out[0, 1] = r01
@@ -440,7 +457,7 @@ def matrix_from_quaternion_one(q):  # type: ignore[no-untyped-def]
     out[2, 0] = r20
     out[2, 1] = r21
     out[2, 2] = r22
-    return out, -1
+    return -1
 
 
 @kernel(nt.Tuple((O2, I))(A3, B, S, O2))
@@ -606,10 +623,9 @@ def quaternion_from_euler_rows(ang, e0, e1, e2, c0, c1, c2, out):  # type: ignor
     return out, -1
 
 
-@kernel(nt.Tuple((O1, I))(V1, I, I, I, I, I, I))
-def quaternion_from_euler_one(ang, e0, e1, e2, c0, c1, c2):  # type: ignore[no-untyped-def]
+@kernel(I(V1, I, I, I, I, I, I, O1))
+def quaternion_from_euler_one(ang, e0, e1, e2, c0, c1, c2, out):  # type: ignore[no-untyped-def]
     """One triple (the formula of :func:`quaternion_from_euler_rows`)."""
-    out = np.empty(4)
     aw, ax, ay, az = elementary(e0, ang[c0])
     bw, bx, by, bz = elementary(e1, ang[c1])
     cw, cx, cy, cz = elementary(e2, ang[c2])
@@ -620,7 +636,7 @@ def quaternion_from_euler_one(ang, e0, e1, e2, c0, c1, c2):  # type: ignore[no-u
     out[1] = x
     out[2] = y
     out[3] = z
-    return out, 0 if w - w != 0.0 else -1
+    return 0 if w - w != 0.0 else -1
 
 
 @kernel(nt.Tuple((O2, I, I))(A2, I, I, I, B, B, S, O2))

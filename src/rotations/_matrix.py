@@ -127,8 +127,8 @@ def matrix_from_quaternion(q: ArrayLike) -> F64:
         Zero quaternion, NaN/inf, wrong trailing shape.
     """
     if is_vector(q, 4):
-        out, bad = K.matrix_from_quaternion_one(q)
-        if bad < 0:
+        out = np.empty((3, 3))
+        if K.matrix_from_quaternion_one(q, out) < 0:
             return out
     qa = _quat(q, finite=False)
     flat = _rows(qa, 1)

@@ -145,8 +145,8 @@ def quaternion_multiply(p: ArrayLike, q: ArrayLike) -> F64:
         non-broadcastable leading shapes.
     """
     if is_vector(p, 4) and is_vector(q, 4):
-        out, bad = K.multiply_one(p, q)
-        if bad < 0:
+        out = np.empty(4)
+        if K.multiply_one(p, q, out) < 0:
             return out
     pa = _quat(p, "p", finite=False)
     qa = _quat(q, "q", finite=False)
@@ -324,8 +324,8 @@ def rotate_vectors(q: ArrayLike, v: ArrayLike) -> F64:
         quaternion, or non-broadcastable leading shapes.
     """
     if is_vector(q, 4) and is_vector(v, 3):
-        out, bad = K.rotate_one(q, v)
-        if bad < 0:
+        out = np.empty(3)
+        if K.rotate_one(q, v, out) < 0:
             return out
     qa = _quat(q, finite=False)
     va = _vec(v, "v", finite=False)
