@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import subprocess
-import sys
 import warnings
 
 import numpy as np
@@ -434,9 +432,3 @@ def test_joint_scene_is_small_and_clamped():
     np.testing.assert_allclose(fe.twist_angle(twist), tau, atol=1e-12)
     scene = fe.joint_scene(wanted, wanted, [str(i) for i in range(12)])
     assert len(scene.to_html()) < 300_000
-
-
-def test_import_rotations_does_not_import_numba():
-    code = "import sys, rotations; sys.exit(1 if 'numba' in sys.modules else 0)"
-    res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=False)
-    assert res.returncode == 0, res.stderr

@@ -153,7 +153,10 @@ def test_matrix_schemes_mirror_the_quaternion_ones(method: str, frame: str) -> N
 def test_constant_rate_is_a_steady_turn() -> None:
     axis = np.array([1.0, 2.0, 2.0]) / 3
     q = rt.integrate_angular_velocity([1, 0, 0, 0], np.tile(0.5 * axis, (100, 1)), 0.1)
-    np.testing.assert_allclose(q[-1], rt.quaternion_from_rotation_vector(axis * 5.0), atol=1e-13)
+    # the trajectory is continuous, the conversion canonical: compare the rotations
+    np.testing.assert_allclose(
+        rt.quaternion_canonical(q[-1]), rt.quaternion_from_rotation_vector(axis * 5.0), atol=1e-13
+    )
 
 
 @settings(max_examples=25, deadline=None)

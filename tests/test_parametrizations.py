@@ -93,7 +93,8 @@ def test_mrp_near_the_full_turn_grows_like_the_quarter_angle_tangent() -> None:
     # the canonical MRP of the same rotation stays at the identity's p = 0.
     u = np.array([0.0, 0.6, 0.8])
     for d in (1e-1, 1e-3, 1e-5):
-        q = rt.quaternion_from_axis_angle(u, 2 * np.pi - d)  # w = cos(pi - d/2) < 0
+        a = 2 * np.pi - d  # the continuous branch, w = cos(pi - d/2) < 0 (not canonical)
+        q = np.concatenate([[np.cos(a / 2)], np.sin(a / 2) * u])
         raw = q[1:] / (1 + q[0])  # 1 + w = d^2/8 to leading order: cancellation, hence rtol
         np.testing.assert_allclose(np.linalg.norm(raw), np.tan((2 * np.pi - d) / 4), rtol=1e-4)
         assert np.linalg.norm(raw) > 3.9 / d

@@ -13,7 +13,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import _kernels as K
-from ._quaternion import _unit_canonical_flat
+from ._quaternion import quaternion_canonical, quaternion_normalize
 from ._validation import as_float_array
 
 F64 = NDArray[np.float64]
@@ -48,7 +48,7 @@ def mrp_from_quaternion(q: ArrayLike) -> F64:
         Zero quaternion, NaN/inf, wrong trailing shape.
     """
     qa = as_float_array(q, "q", (4,), "quaternion")
-    u = _unit_canonical_flat(qa.reshape(-1, 4))
+    u = quaternion_canonical(quaternion_normalize(qa.reshape(-1, 4)))
     return (u[:, 1:] / (1.0 + u[:, 0])[:, None]).reshape((*qa.shape[:-1], 3))
 
 
@@ -88,7 +88,7 @@ def quaternion_from_mrp(p: ArrayLike) -> F64:
     out = np.empty((flat.shape[0], 4))
     out[:, 0] = (1.0 - n2) / (1.0 + n2)
     np.multiply(s, (2.0 / (1.0 + n2))[:, None], out=out[:, 1:])
-    return _unit_canonical_flat(out).reshape((*pa.shape[:-1], 4))
+    return quaternion_canonical(quaternion_normalize(out)).reshape((*pa.shape[:-1], 4))
 
 
 def mrp_shadow(p: ArrayLike) -> F64:

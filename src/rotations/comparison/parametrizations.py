@@ -33,7 +33,6 @@ from .. import (
     matrix_from_quaternion,
     mrp_from_quaternion,
     mrp_shadow,
-    quaternion_from_axis_angle,
     quaternion_from_euler,
     quaternion_from_mrp,
     quaternion_multiply,
@@ -131,6 +130,16 @@ def predicted_amplification(name: str) -> Callable[[np.ndarray], np.ndarray]:
     return lambda t: np.asarray(f(np.asarray(t, float)), float) * np.ones_like(t, dtype=float)
 
 
+def _turn(axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
+    """``(cos(θ/2), sin(θ/2) u)`` for unit axes: the half-angle formula with its own sign.
+
+    Beyond a half turn this has ``w < 0``: the continuous branch the sweeps approach, which the
+    package's conversions (returning the canonical ``w >= 0``) would fold back.
+    """
+    half = 0.5 * np.asarray(angle, dtype=float)
+    return np.concatenate([np.cos(half)[..., None], np.sin(half)[..., None] * axis], axis=-1)
+
+
 def sweeps(
     distances: np.ndarray | None = None, n_random: int = 12, seed: int = 0
 ) -> list[ParamSweep]:
@@ -186,7 +195,7 @@ def sweeps(
                 q = quaternion_from_euler(ang, "ZYX")
                 a, _ = conditioning(f, q, 1e-3 * d, (0, 2))
             else:
-                q = quaternion_from_axis_angle(axes(n_random), np.full(n_random, angle_of(d)))
+                q = _turn(axes(n_random), np.full(n_random, angle_of(d)))
                 a, _ = conditioning(f, q, 1e-3 * d)
             amp.append(np.median(a))
         angle = None if angle_of is None else np.array([angle_of(d) for d in distances])
@@ -247,13 +256,13 @@ def shadow_trajectory(
     ShadowTrajectory
     """
     t = np.linspace(0.0, duration, n)
-    ez, ey = np.array([0.0, 0.0, 1.0]), np.array([0.0, 1.0, 0.0])
-    q = quaternion_multiply(
-        quaternion_multiply(
-            quaternion_from_axis_angle(ez, precession * t), quaternion_from_axis_angle(ey, nutation)
-        ),
-        quaternion_from_axis_angle(ez, spin * t),
-    )
+    # Built from the half-angle formula, not from the conversions, which return the canonical
+    # sign and so would cut the continuous path at every half turn.
+    zero = np.zeros_like(t)
+    qz_pre = np.stack([np.cos(precession * t / 2), zero, zero, np.sin(precession * t / 2)], -1)
+    qz_spin = np.stack([np.cos(spin * t / 2), zero, zero, np.sin(spin * t / 2)], -1)
+    qy_nut = np.array([np.cos(nutation / 2), 0.0, np.sin(nutation / 2), 0.0])
+    q = quaternion_multiply(quaternion_multiply(qz_pre, qy_nut), qz_spin)
     raw = q[:, 1:] / (1.0 + q[:, 0])[:, None]
     switched = raw.copy()
     big = np.linalg.norm(raw, axis=1) > 1.0
