@@ -224,3 +224,32 @@ def test_outputs_are_latex_friendly() -> None:
     assert r"\cos" in sp.latex(rs.essay_zyx_matrix())
     assert "k" in sp.latex(rs.ESSAY_MULTIPLICATION_TABLE)
     assert "q_{w}" in sp.latex(rs.product_formula())
+
+
+@pytest.mark.parametrize("sign", [1, -1])
+def test_gimbal_lock_directions_for_every_roll(sign: int, rng: np.random.Generator) -> None:
+    from rotations.figures.gimbal import numeric_rate_matrix
+    from rotations.symbolic.gimbal import gimbal_lock_directions
+
+    psi, theta, phi = sp.symbols("psi theta phi", real=True)
+    rates, lost = gimbal_lock_directions(sign, (psi, theta, phi))
+    assert rates.T * sp.Matrix([1, 0, -sign]) == sp.zeros(1, 1)  # yaw and roll rates cancel
+    n = rs.lambdify_array(lost, [phi])
+    yr = rng.uniform(-np.pi, np.pi, (128, 2))
+    yr[:3, 1] = [np.pi / 2, -np.pi / 2, 0.0]
+    angles = np.stack([yr[:, 0], np.full(128, sign * np.pi / 2), yr[:, 1]], -1)
+    nb = n(yr[:, 1:])
+    e = numeric_rate_matrix(angles)
+    np.testing.assert_allclose(np.einsum("nji,nj->ni", e, nb), 0, atol=1e-12)
+    np.testing.assert_allclose(nb, rotations.elementary_matrix("x", -yr[:, 1]) @ [0, 0, 1], atol=1e-12)
+    world = np.einsum("nij,nj->ni", rotations.matrix_from_euler(angles, "ZYX"), nb)
+    np.testing.assert_allclose(world, sign * rotations.elementary_matrix("z", yr[:, 0]) @ [1, 0, 0], atol=1e-12)
+    with pytest.raises(ValueError, match="sign"):
+        gimbal_lock_directions(0)
+
+
+def test_skew_is_the_cross_product() -> None:
+    from rotations.symbolic.gimbal import skew
+
+    w, v = sp.Matrix(sp.symbols("a b c")), sp.Matrix(sp.symbols("d e f"))
+    assert skew(w) * v == w.cross(v) and rs.vee(skew(w)) == w

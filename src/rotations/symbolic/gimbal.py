@@ -20,9 +20,27 @@ __all__ = [
     "euler_jacobian_rank",
     "euler_rate_determinant",
     "euler_rate_matrix",
+    "gimbal_lock_directions",
     "gimbal_lock_matrix",
+    "skew",
     "vee",
 ]
+
+
+def skew(w: Sequence[sp.Expr]) -> sp.Matrix:
+    """The skew-symmetric ``[ω]×`` with ``[ω]× v = ω × v`` (the inverse of :func:`vee`).
+
+    Parameters
+    ----------
+    w : sequence of 3 sympy.Expr
+
+    Returns
+    -------
+    sympy.Matrix
+        3x3 ``[[0, -w_z, w_y], [w_z, 0, -w_x], [-w_y, w_x, 0]]``.
+    """
+    x, y, z = (sp.sympify(c) for c in w)
+    return sp.Matrix([[0, -z, y], [z, 0, -x], [-y, x, 0]])
 
 
 def vee(skew: sp.MatrixBase) -> sp.Matrix:
@@ -75,6 +93,44 @@ def gimbal_lock_matrix(sign: int = 1) -> tuple[sp.Matrix, sp.Expr]:
         raise RuntimeError("gamma did not drop out")
     combination = alpha + m * gamma
     return reduced.subs(phi, combination), combination
+
+
+def gimbal_lock_directions(
+    sign: int = 1, angles: Sequence[sp.Expr] | None = None
+) -> tuple[sp.Matrix, sp.Matrix]:
+    """The two null spaces of the ZYX body rate matrix ``E`` at pitch ``sign · π/2``.
+
+    ``E`` has rank 2 there (:func:`euler_jacobian_rank`).  Its null space is the combination
+    of angle rates that does not move the attitude; the null space of ``Eᵀ`` is the body
+    direction that no angle rates reach (the lost direction).  The lost direction is computed as
+    the cross product of the two columns of ``E`` that stay independent (the pitch and roll
+    columns), so it is valid for every roll, including ``cos φ = 0``.
+
+    Parameters
+    ----------
+    sign : int
+        ``+1`` for pitch π/2, ``-1`` for -π/2.
+    angles : sequence of 3 sympy.Expr, optional
+        ``(yaw, pitch, roll)`` symbols; default ``theta_1, theta_2, theta_3``.
+
+    Returns
+    -------
+    tuple of sympy.Matrix
+        ``(rates, lost)``, both 3x1: ``rates`` spans the null space of ``E`` (yaw, pitch, roll
+        rates), ``lost`` is a unit vector in body axes spanning the null space of ``Eᵀ``.
+    """
+    if sign not in (1, -1):
+        raise ValueError(f"sign must be +1 or -1, got {sign!r}")
+    a = _angles(angles)
+    locked = euler_rate_matrix("ZYX", a).subs(a[1], sign * sp.pi / 2)
+    rates = locked.nullspace()
+    if len(rates) != 1:  # pragma: no cover - guards the derivation
+        raise RuntimeError("E at lock should have a one-dimensional null space")
+    lost = reduce_matrix(locked[:, 2].cross(locked[:, 1]))
+    unit = reduce_identity(lost.dot(lost)) == 1
+    if reduce_matrix(locked.T * lost) != sp.zeros(3, 1) or not unit:  # pragma: no cover
+        raise RuntimeError("the lost direction is not a unit null vector of E^T")
+    return rates[0], lost
 
 
 def euler_jacobian(seq: str, angles: Sequence[sp.Expr] | None = None) -> sp.Matrix:
