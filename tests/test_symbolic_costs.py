@@ -87,3 +87,19 @@ def test_gram_schmidt_program_orthonormalises() -> None:
     )
     np.testing.assert_allclose(np.linalg.det(out), 1.0, atol=1e-12)
     np.testing.assert_allclose(out, mats, atol=1e-2)
+
+
+def test_one_vocabulary_for_the_counts() -> None:
+    from rotations.symbolic.costs import COST_NAMES, operation_cost
+
+    rows = rs.operation_count_table()
+    names = [r["name"] for r in rows]
+    assert len(set(names)) == len(names) == len(COST_NAMES)
+    assert {(r["operation"], r["method"]) for r in rows} == set(COST_NAMES)
+    two_full = operation_cost("two full Hamilton products")
+    pure = operation_cost("sandwich with a pure vector (zero parts skipped)")
+    assert (two_full["mul"], two_full["add"]) == (32, 24)
+    assert (pure["mul"], pure["add"]) == (24, 17)
+    assert operation_cost("quaternion product")["mul"] == 16
+    with pytest.raises(ValueError, match="two full Hamilton products"):
+        operation_cost("the literal two products")

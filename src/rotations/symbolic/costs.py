@@ -28,7 +28,9 @@ from .rotation import (
 )
 
 __all__ = [
+    "COST_NAMES",
     "gram_schmidt_program",
+    "operation_cost",
     "operation_count_table",
     "optimised_rotation_defect",
     "optimised_rotation_program",
@@ -96,10 +98,38 @@ def gram_schmidt_program() -> tuple[Program, list[sp.Symbol]]:
     return steps, [*e1, *e2, *e3]
 
 
+#: The reader-facing name of each row of :func:`operation_count_table`, keyed by
+#: ``(operation, method)``: the one vocabulary every chapter uses for these counts.
+COST_NAMES: dict[tuple[str, str], str] = {
+    ("compose two rotations", "quaternion product p q (derived)"): "quaternion product",
+    ("compose two rotations", "3x3 matrix product A B"): "matrix product",
+    ("rotate one vector", "matrix-vector R v"): "matrix times vector",
+    ("rotate one vector", "quaternion sandwich q (0,v) q*, two Hamilton products"):
+        "sandwich with a pure vector (zero parts skipped)",
+    ("rotate one vector", "two general Hamilton products q p q*"): "two full Hamilton products",
+    ("rotate one vector", "t = 2 q_v x v; v' = v + w t + q_v x t (unit q)"):
+        "cross-product form of the sandwich",
+    ("quaternion to matrix", "unit q, diagonal 1 - 2(y^2 + z^2) (derived)"):
+        "unit quaternion to matrix",
+    ("quaternion to matrix", "any nonzero q: q e_n q* / |q|^2 (derived)"):
+        "any non-zero quaternion to matrix",
+    ("Euler to matrix", "intrinsic ZYX, expanded product of R_z R_y R_x"): "ZYX angles to matrix",
+    ("Euler to quaternion", "intrinsic ZYX, product of three elementary quaternions"):
+        "ZYX angles to quaternion",
+    ("axis-angle to quaternion", "(cos(theta/2), sin(theta/2) u)"): "axis-angle to quaternion",
+    ("axis-angle to matrix", "Rodrigues I cos + [u]x sin + u u^T (1 - cos)"):
+        "Rodrigues' matrix",
+    ("renormalise", "quaternion q / sqrt(|q|^2)"): "quaternion renormalisation",
+    ("renormalise", "matrix: Gram-Schmidt on two columns + cross product"):
+        "matrix re-orthonormalisation (Gram-Schmidt)",
+}
+
+
 def _row(operation: str, method: str, counts: dict[str, int], published: str, note: str) -> dict:
     return {
         "operation": operation,
         "method": method,
+        "name": COST_NAMES[(operation, method)],
         **counts,
         "published": published,
         "note": note,
@@ -231,7 +261,32 @@ def operation_count_table() -> list[dict]:
     Returns
     -------
     list of dict
-        Keys ``operation``, ``method``, the counts (``mul``, ``add``, ``scale``, ``neg``,
-        ``div``, ``sqrt``, ``trig``, ``other``), ``published`` and ``note``.
+        Keys ``operation``, ``method``, ``name`` (from :data:`COST_NAMES`), the counts
+        (``mul``, ``add``, ``scale``, ``neg``, ``div``, ``sqrt``, ``trig``, ``other``),
+        ``published`` and ``note``.
     """
     return [dict(r) for r in _table()]
+
+
+def operation_cost(name: str) -> dict:
+    """The row of :func:`operation_count_table` with the given reader-facing ``name``.
+
+    Parameters
+    ----------
+    name : str
+        One of the values of :data:`COST_NAMES`, e.g. ``"two full Hamilton products"``.
+
+    Returns
+    -------
+    dict
+        That row (a copy).
+
+    Raises
+    ------
+    ValueError
+        If ``name`` is not one of the names.
+    """
+    for row in operation_count_table():
+        if row["name"] == name:
+            return row
+    raise ValueError(f"name must be one of {sorted(COST_NAMES.values())}, got {name!r}")
