@@ -241,9 +241,11 @@ def test_gimbal_lock_directions_for_every_roll(sign: int, rng: np.random.Generat
     nb = n(yr[:, 1:])
     e = numeric_rate_matrix(angles)
     np.testing.assert_allclose(np.einsum("nji,nj->ni", e, nb), 0, atol=1e-12)
-    np.testing.assert_allclose(nb, rotations.elementary_matrix("x", -yr[:, 1]) @ [0, 0, 1], atol=1e-12)
+    body = rotations.elementary_matrix("x", -yr[:, 1]) @ [0, 0, 1]
+    np.testing.assert_allclose(nb, body, atol=1e-12)
     world = np.einsum("nij,nj->ni", rotations.matrix_from_euler(angles, "ZYX"), nb)
-    np.testing.assert_allclose(world, sign * rotations.elementary_matrix("z", yr[:, 0]) @ [1, 0, 0], atol=1e-12)
+    expected = sign * rotations.elementary_matrix("z", yr[:, 0]) @ [1, 0, 0]
+    np.testing.assert_allclose(world, expected, atol=1e-12)
     with pytest.raises(ValueError, match="sign"):
         gimbal_lock_directions(0)
 

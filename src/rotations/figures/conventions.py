@@ -33,6 +33,7 @@ __all__ = [
     "JPL",
     "JPL_TOY_ADAPTER",
     "ROTATIONS_ADAPTER",
+    "UNITY_STYLE_ADAPTER",
     "Adapter",
     "active_passive_figure",
     "euler_order_scene",
@@ -304,6 +305,54 @@ JPL_TOY_ADAPTER = Adapter(
     multiply=lambda p, q: to_scalar_last(jpl_multiply(to_scalar_first(p), to_scalar_first(q))),
     rotate=lambda q, v: jpl_matrix(to_scalar_first(q)) @ np.asarray(v, dtype=float),
     euler_matrix=_toy_euler,
+)
+
+
+def _unity_multiply(p: ArrayLike, q: ArrayLike) -> F64:
+    """Unity's ``lhs * rhs`` on scalar-last ``(x, y, z, w)`` arrays, component by component."""
+    x1, y1, z1, w1 = np.asarray(p, dtype=float)
+    x2, y2, z2, w2 = np.asarray(q, dtype=float)
+    return np.array(
+        [
+            w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
+            w1 * y2 + y1 * w2 + z1 * x2 - x1 * z2,
+            w1 * z2 + z1 * w2 + x1 * y2 - y1 * x2,
+            w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2,
+        ]
+    )
+
+
+def _unity_rotate(q: ArrayLike, v: ArrayLike) -> F64:
+    """Unity's ``rotation * point``: the matrix of a unit scalar-last quaternion times ``v``."""
+    x, y, z, w = np.asarray(q, dtype=float)
+    m = np.array(
+        [
+            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+        ]
+    )
+    return m @ np.asarray(v, dtype=float)
+
+
+def _unity_axis_angle(axis: ArrayLike, angle: float) -> F64:
+    """``Quaternion.AngleAxis`` (in radians here): ``(sin(θ/2) u, cos(θ/2))``, scalar last."""
+    u = np.asarray(axis, dtype=float)
+    u = u / np.linalg.norm(u)
+    return np.append(np.sin(angle / 2) * u, np.cos(angle / 2))
+
+
+#: Unity's quaternion formulas, as its C# reference source writes them (scalar-last storage,
+#: Hamilton's product, the usual rotation matrix), for axes that Unity declares *left-handed*.
+#: The probe answers exactly as for a right-handed library with the same storage: handedness is
+#: not in the numbers.
+UNITY_STYLE_ADAPTER = Adapter(
+    name="Unity's formulas (left-handed axes)",
+    identity=lambda: np.array([0.0, 0.0, 0.0, 1.0]),
+    from_axis_angle=_unity_axis_angle,
+    multiply=_unity_multiply,
+    rotate=_unity_rotate,
+    euler_matrix=None,
 )
 
 

@@ -104,24 +104,35 @@ COST_NAMES: dict[tuple[str, str], str] = {
     ("compose two rotations", "quaternion product p q (derived)"): "quaternion product",
     ("compose two rotations", "3x3 matrix product A B"): "matrix product",
     ("rotate one vector", "matrix-vector R v"): "matrix times vector",
-    ("rotate one vector", "quaternion sandwich q (0,v) q*, two Hamilton products"):
-        "sandwich with a pure vector (zero parts skipped)",
+    (
+        "rotate one vector",
+        "quaternion sandwich q (0,v) q*, two Hamilton products",
+    ): "sandwich with a pure vector (zero parts skipped)",
     ("rotate one vector", "two general Hamilton products q p q*"): "two full Hamilton products",
-    ("rotate one vector", "t = 2 q_v x v; v' = v + w t + q_v x t (unit q)"):
-        "cross-product form of the sandwich",
-    ("quaternion to matrix", "unit q, diagonal 1 - 2(y^2 + z^2) (derived)"):
-        "unit quaternion to matrix",
-    ("quaternion to matrix", "any nonzero q: q e_n q* / |q|^2 (derived)"):
-        "any non-zero quaternion to matrix",
+    (
+        "rotate one vector",
+        "t = 2 q_v x v; v' = v + w t + q_v x t (unit q)",
+    ): "cross-product form of the sandwich",
+    (
+        "quaternion to matrix",
+        "unit q, diagonal 1 - 2(y^2 + z^2) (derived)",
+    ): "unit quaternion to matrix",
+    (
+        "quaternion to matrix",
+        "any nonzero q: q e_n q* / |q|^2 (derived)",
+    ): "any non-zero quaternion to matrix",
     ("Euler to matrix", "intrinsic ZYX, expanded product of R_z R_y R_x"): "ZYX angles to matrix",
-    ("Euler to quaternion", "intrinsic ZYX, product of three elementary quaternions"):
-        "ZYX angles to quaternion",
+    (
+        "Euler to quaternion",
+        "intrinsic ZYX, product of three elementary quaternions",
+    ): "ZYX angles to quaternion",
     ("axis-angle to quaternion", "(cos(theta/2), sin(theta/2) u)"): "axis-angle to quaternion",
-    ("axis-angle to matrix", "Rodrigues I cos + [u]x sin + u u^T (1 - cos)"):
-        "Rodrigues' matrix",
+    ("axis-angle to matrix", "Rodrigues I cos + [u]x sin + u u^T (1 - cos)"): "Rodrigues' matrix",
     ("renormalise", "quaternion q / sqrt(|q|^2)"): "quaternion renormalisation",
-    ("renormalise", "matrix: Gram-Schmidt on two columns + cross product"):
-        "matrix re-orthonormalisation (Gram-Schmidt)",
+    (
+        "renormalise",
+        "matrix: Gram-Schmidt on two columns + cross product",
+    ): "matrix re-orthonormalisation (Gram-Schmidt)",
 }
 
 
