@@ -106,5 +106,6 @@ def test_unity_style_adapter_probes_like_a_right_handed_scalar_last_library():
         "last", "ij = k", "+y", "right factor")
     rng = np.random.default_rng(3)
     q, v = rt.random_quaternion(128, rng), rng.normal(size=(128, 3))
-    rotated = [cv.UNITY_STYLE_ADAPTER.rotate(cv.to_scalar_last(a), b) for a, b in zip(q, v, strict=True)]
+    unity = cv.UNITY_STYLE_ADAPTER
+    rotated = [unity.rotate(cv.to_scalar_last(a), b) for a, b in zip(q, v, strict=True)]
     assert np.allclose(rotated, rt.rotate_vectors(q, v), atol=1e-12)
