@@ -170,7 +170,7 @@ def conditioning_figure(
     right.loglog(de, EPS / de, "k--", lw=1, label=r"$\varepsilon/(\pi-\theta)$")
     right.loglog(de, np.minimum(EPS / de**2, 1), "k:", lw=1, label=r"$\varepsilon/(\pi-\theta)^2$")
     left.set_xlabel(r"angle $\theta$ (rad)")
-    left.set_ylabel(r"absolute error in $\theta$")
+    left.set_ylabel(r"absolute error in $\theta$ (rad)")
     left.set_title(r"angle near $0$")
     left.set_ylim(floor / 3, 1.0)
     right.set_xlabel(r"distance from a half turn, $\pi-\theta$ (rad)")
