@@ -81,12 +81,14 @@ sphinx:
   config:
     # MathJax 3 from the site itself (copied from sphinx-mathjax-offline by book/_ext/rotbook.py),
     # assembled from its components without the 430 KB context menu that tex-chtml.js bundles.
+    # a11y/assistive-mml (8 KB) puts visually hidden MathML beside every formula, so screen
+    # readers speak the mathematics instead of the glyphs CHTML draws.
     mathjax_path: mathjax/startup.js
     mathjax3_config:
       loader:
         load: ["input/tex-base", "[tex]/ams", "[tex]/newcommand", "[tex]/noundefined",
                "[tex]/require", "[tex]/autoload", "[tex]/configmacros", "[tex]/boldsymbol",
-               "output/chtml"]
+               "output/chtml", "a11y/assistive-mml"]
       tex:
         packages: {"[+]": ["ams", "newcommand", "noundefined", "require", "autoload",
                            "configmacros", "boldsymbol"]}

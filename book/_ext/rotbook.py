@@ -18,7 +18,8 @@ from sphinx.config import Config
 ROOT = Path(__file__).resolve().parents[2]
 STATIC = Path(__file__).resolve().parents[1] / "_static"
 # Only the MathJax pieces the pages load: the loader, the core, TeX input with the extensions it
-# may autoload, and CHTML output with its fonts. The rest of the 24 MB distribution stays out.
+# may autoload, CHTML output with its fonts, and the assistive MathML that screen readers read.
+# The rest of the 24 MB distribution stays out.
 MATHJAX_PARTS = (
     "startup.js",
     "core.js",
@@ -26,6 +27,7 @@ MATHJAX_PARTS = (
     "input/tex/extensions",
     "output/chtml.js",
     "output/chtml",
+    "a11y/assistive-mml.js",
 )
 NOTEBOOK_DIR = "notebooks"
 
@@ -48,6 +50,9 @@ def on_config_inited(app: Sphinx, config: Config) -> None:
     # imports it (all of them), while an unchanged package reuses the cache. The directory sits
     # next to the HTML output, so separate builds never share one cache database.
     config.nb_execution_cache_path = str(cache_dir(Path(app.outdir).parent))
+    # The site's icon (without one every browser asks for /favicon.ico and logs a 404).
+    if not config.html_favicon:
+        config.html_favicon = str(STATIC / "favicon.svg")
 
 
 def on_builder_inited(app: Sphinx) -> None:
@@ -145,6 +150,50 @@ def _subset_fontawesome(outdir: Path) -> None:
     script.write_text(subset)
 
 
+# Repairs to the HTML that the theme and the extensions write, applied to every page after the
+# build, so that they hold for every chapter (present and future) and do not need JavaScript.
+_HTML_FIXES = (
+    # myst-nb's code toggles say "Show code cell source" but are named "Toggle hidden content":
+    # a speech-input user saying the visible words would miss them. Their name is their text.
+    (re.compile(r'<summary aria-label="Toggle hidden content">'), "<summary>"),
+    # The search field shows "Search Ctrl+K" but is named "Search" only; its text names it.
+    (
+        re.compile(r'(<button class="btn search-button-field[^"]*"[^>]*?) aria-label="Search"'),
+        r"\1",
+    ),
+    # The theme switch's icons carry titles ("Light", "Dark", ...) that became part of its
+    # visible-text name; the button's own label ("Color mode") is the name.
+    (re.compile(r'(<i class="theme-switch [^"]*"\s+data-mode="[a-z]+")\s+title="[^"]*"'), r"\1"),
+    # The bibliography is a list (role="list") whose entries had the deprecated
+    # doc-biblioentry role; a list needs list items.
+    (re.compile(r'role="doc-biblioentry"'), 'role="listitem"'),
+    # A table wider than the page scrolls inside its box; keyboard users must reach that box.
+    (
+        re.compile(r'<div style="overflow-x: auto"><table'),
+        '<div class="rot-table-scroll" style="overflow-x: auto" tabindex="0" role="region" '
+        'aria-label="Table (scrolls sideways on narrow screens)"><table',
+    ),
+    (
+        re.compile(r'<div class="pst-scrollable-table-container">'),
+        '<div class="pst-scrollable-table-container" tabindex="0" role="region" '
+        'aria-label="Table (scrolls sideways on narrow screens)">',
+    ),
+)
+
+
+def polish_html(outdir: Path) -> None:
+    """Apply :data:`_HTML_FIXES` to every page of the built site (idempotent)."""
+    for page in outdir.rglob("*.html"):
+        if page.relative_to(outdir).parts[0] in ("_static", "_sources"):
+            continue
+        text = page.read_text()
+        fixed = text
+        for pattern, repl in _HTML_FIXES:
+            fixed = pattern.sub(repl, fixed)
+        if fixed != text:
+            page.write_text(fixed)
+
+
 def on_build_finished(app: Sphinx, exception: Exception | None) -> None:
     if exception is not None or app.builder.format != "html":
         return
@@ -161,6 +210,9 @@ def on_build_finished(app: Sphinx, exception: Exception | None) -> None:
     _write_notebooks(outdir)
     _write_exec_times(app)
     _subset_fontawesome(outdir)
+    polish_html(outdir)
+    # Browsers ask for /favicon.ico on pages without an icon link (the redirecting index).
+    shutil.copy2(STATIC / "favicon.ico", outdir / "favicon.ico")
     (outdir / "_rotbook.json").write_text(json.dumps({"source_hash": source_hash()}))
 
 
