@@ -15,10 +15,17 @@
     let frame = 0;
     let timer = null;
     slider.max = String(data.frames.length - 1);
+    // One state, in the button's name ("Play" or "Pause"), not a toggle state on top of it.
+    play.removeAttribute("aria-pressed");
+    const n = data.frames.length;
+    const fps = data.fps || 10;
     function show(i) {
       frame = ((i % data.frames.length) + data.frames.length) % data.frames.length;
       img.src = data.frames[frame];
       slider.value = String(frame);
+      // The slider announces what the frame means: its label, or its place and time.
+      const where = `frame ${frame + 1} of ${n}, time ${(frame / fps).toFixed(2)} s`;
+      slider.setAttribute("aria-valuetext", data.labels ? `${data.labels[frame]} (${where})` : where);
       if (label) label.textContent = data.labels ? data.labels[frame] : `${frame + 1} / ${data.frames.length}`;
       root.dataset.frame = String(frame);
     }
@@ -26,12 +33,10 @@
       clearInterval(timer);
       timer = null;
       play.textContent = "Play";
-      play.setAttribute("aria-pressed", "false");
     }
     play.addEventListener("click", () => {
       if (timer) return stop();
       play.textContent = "Pause";
-      play.setAttribute("aria-pressed", "true");
       timer = setInterval(() => show(frame + 1), 1000 / (data.fps || 10));
     });
     slider.addEventListener("input", () => {

@@ -31,10 +31,10 @@
     return s === "-0.0000" ? "0.0000" : s;
   }
 
+  // The readouts need no WebGL: they are computed here and shown even when the scene cannot
+  // draw (or has not been set up yet, since scenes mount when they scroll near).
   function mount(root) {
     const sceneEl = root.querySelector(".rot-scene");
-    const viewer = sceneEl && sceneEl.rotViewer;
-    if (!viewer) return false; // the viewer mounts first; try again shortly
     const names = JSON.parse(root.dataset.meshes);
     const sliders = {};
     for (const key of ["yaw", "pitch", "roll"]) sliders[key] = root.querySelector(`input[name=${key}]`);
@@ -45,15 +45,33 @@
       angles: root.querySelector(".rot-pg-angles"),
     };
 
-    function update() {
+    // One polite announcement per change, after the slider comes to rest: the angles, the
+    // quaternion, the matrix and the lock state together (the visible readouts stay silent).
+    for (const el of root.querySelectorAll("[aria-live]")) el.removeAttribute("aria-live");
+    const live = document.createElement("p");
+    live.className = "rot-visually-hidden rot-pg-live";
+    live.setAttribute("aria-live", "polite");
+    root.appendChild(live);
+    let speakTimer = null;
+    function announce(text) {
+      clearTimeout(speakTimer);
+      speakTimer = setTimeout(() => {
+        if (live.textContent !== text) live.textContent = text;
+      }, 700);
+    }
+
+    function update(event) {
       const yaw = Number(sliders.yaw.value) * DEG;
       const pitch = Number(sliders.pitch.value) * DEG;
       const roll = Number(sliders.roll.value) * DEG;
       const o = orientation(yaw, pitch, roll);
-      viewer.setPose(names.outer, o.outer);
-      viewer.setPose(names.middle, o.middle);
-      for (const n of names.inner) viewer.setPose(n, o.q);
-      viewer.draw();
+      const viewer = sceneEl && sceneEl.rotViewer;
+      if (viewer && viewer.gl) {
+        viewer.setPose(names.outer, o.outer);
+        viewer.setPose(names.middle, o.middle);
+        for (const n of names.inner) viewer.setPose(n, o.q);
+        viewer.draw();
+      }
       out.angles.textContent =
         `yaw ${sliders.yaw.value}°, pitch ${sliders.pitch.value}°, roll ${sliders.roll.value}°`;
       out.q.textContent = `(${o.q.map(fmt).join(", ")})`;
@@ -72,6 +90,11 @@
           : `Angle between the outer and inner ring axes: ${between.toFixed(1)}°` +
             (between < 20 ? " (approaching lock)" : "");
       root.dataset.updates = String((Number(root.dataset.updates) || 0) + 1);
+      if (event) {
+        const matrix = rows.map((r) => r.replace(/ +/g, ", ")).join("; ");
+        announce(`${out.angles.textContent}. Quaternion ${out.q.textContent}. ` +
+          `Matrix rows: ${matrix}. ${out.lock.textContent}`);
+      }
     }
 
     for (const key in sliders) sliders[key].addEventListener("input", update);
@@ -79,18 +102,19 @@
     if (reset)
       reset.addEventListener("click", () => {
         for (const key in sliders) sliders[key].value = "0";
-        update();
+        update(true);
       });
     update();
+    // When the scene is set up (lazily, as it scrolls near), pose it as the sliders say.
+    if (sceneEl) sceneEl.addEventListener("rot-scene-ready", () => update());
     root.dataset.ready = "1";
     return true;
   }
 
   function mountAll() {
     document.querySelectorAll(".rot-playground:not([data-ready])").forEach((root) => {
-      const attempt = () => {
-        if (!mount(root)) setTimeout(attempt, 50);
-      };
+      // rotviewer.js (its quaternion helpers) may run after this script: wait for it.
+      const attempt = () => (window.RotViewer ? mount(root) : setTimeout(attempt, 50));
       attempt();
     });
   }

@@ -71,6 +71,13 @@
     return new Type(bytes.buffer);
   }
 
+  // What a frame slider announces: the frame's own label if it has one, else its time.
+  function frameText(i, n, fps, labels) {
+    const time = `${(i / fps).toFixed(2)} s`;
+    const base = `frame ${i + 1} of ${n}, time ${time}`;
+    return labels && labels[i] ? `${labels[i]} (${base})` : base;
+  }
+
   const VERT = `#version 300 es
     in vec3 position;
     uniform mat4 model, view, proj;
@@ -103,6 +110,11 @@
     return s;
   }
 
+  const darkTheme = () => document.documentElement.dataset.theme === "dark";
+  // Scene background in dark mode, and the colour that dark lines (edges, wireframes) take there.
+  const DARK_BG = [0.09, 0.1, 0.12];
+  const DARK_LINE = [0.86, 0.87, 0.9];
+
   class Viewer {
     constructor(root, data) {
       this.root = root;
@@ -110,9 +122,12 @@
       this.canvas = root.querySelector("canvas");
       const gl = this.canvas.getContext("webgl2", { antialias: true, preserveDrawingBuffer: true });
       if (!gl) {
+        // No WebGL 2: the still picture rendered at build time stays, with a note saying so.
         root.classList.add("rot-scene-nogl");
-        const msg = root.querySelector(".rot-scene-fallback");
-        if (msg) msg.hidden = false;
+        const note = root.querySelector(".rot-scene-note");
+        if (note) note.textContent = "This browser has no WebGL 2, so the scene is shown as a still picture.";
+        root.dataset.ready = "nogl";
+        root.dispatchEvent(new CustomEvent("rot-scene-ready", { bubbles: true }));
         return;
       }
       this.gl = gl;
@@ -141,11 +156,13 @@
       this.playing = false;
       this.bindMouse();
       this.bindControls();
+      root.classList.add("rot-live");
       this.resize();
       new ResizeObserver(() => this.resize()).observe(this.canvas);
       if (data.frames) this.setFrame(0);
       this.draw();
       root.dataset.ready = "1";
+      root.dispatchEvent(new CustomEvent("rot-scene-ready", { bubbles: true }));
     }
 
     upload(m) {
@@ -200,7 +217,11 @@
         this.setPose(name, [arr[o], arr[o + 1], arr[o + 2], arr[o + 3]], [arr[o + 4], arr[o + 5], arr[o + 6]]);
       }
       const slider = this.root.querySelector(".rot-frame");
-      if (slider) slider.value = String(this.frame);
+      const text = frameText(this.frame, n, f.fps || 20, f.labels);
+      if (slider) {
+        slider.value = String(this.frame);
+        slider.setAttribute("aria-valuetext", text);
+      }
       const label = this.root.querySelector(".rot-frame-label");
       if (label && f.labels) label.textContent = f.labels[this.frame];
       this.root.dataset.frame = String(this.frame);
@@ -221,7 +242,8 @@
       const gl = this.gl;
       if (!gl) return;
       gl.viewport(0, 0, this.canvas.width, this.canvas.height);
-      const bg = this.data.background || [1, 1, 1];
+      const dark = darkTheme();
+      const bg = dark ? DARK_BG : this.data.background || [1, 1, 1];
       gl.clearColor(bg[0], bg[1], bg[2], 1);
       gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
       gl.enable(gl.DEPTH_TEST);
@@ -243,7 +265,9 @@
       for (const m of ordered) {
         gl.depthMask(m.color[3] >= 1);
         gl.uniformMatrix4fv(this.loc.model, false, m.model);
-        gl.uniform4fv(this.loc.color, m.color);
+        const c = m.color;
+        const faint = m.lit === 0 && 0.3 * c[0] + 0.59 * c[1] + 0.11 * c[2] < 0.25;
+        gl.uniform4fv(this.loc.color, dark && faint ? DARK_LINE.concat([c[3]]) : c);
         gl.uniform1i(this.loc.lit, m.lit);
         gl.bindVertexArray(m.vao);
         gl.drawElements(m.mode, m.count, gl.UNSIGNED_INT, 0);
@@ -253,15 +277,23 @@
     }
 
     // Arcball: a drag turns the camera about the screen axis perpendicular to the drag.
+    // A mouse or pen drags with one button; on a touch screen one finger scrolls the page (the
+    // canvas allows panning) and two fingers turn the scene, about their midpoint's motion.
+    // The wheel scrolls the page; Ctrl (or Cmd) + wheel zooms, as do the +/- keys and buttons.
     bindMouse() {
       const cv = this.canvas;
+      const touches = new Map();
       let last = null;
-      const start = (x, y) => (last = [x, y]);
-      const move = (x, y) => {
-        if (!last) return;
-        const dx = x - last[0];
-        const dy = y - last[1];
-        last = [x, y];
+      const point = () => {
+        let x = 0;
+        let y = 0;
+        touches.forEach((p) => {
+          x += p[0] / touches.size;
+          y += p[1] / touches.size;
+        });
+        return [x, y];
+      };
+      const turnBy = (dx, dy) => {
         const angle = (Math.hypot(dx, dy) / Math.max(120, cv.clientHeight)) * Math.PI;
         if (angle === 0) return;
         this.orient = qnormalize(qmul(qaxis([dy, dx, 0], angle), this.orient));
@@ -269,42 +301,106 @@
         this.draw();
       };
       cv.addEventListener("pointerdown", (e) => {
+        if (e.pointerType === "touch") {
+          touches.set(e.pointerId, [e.clientX, e.clientY]);
+          last = touches.size >= 2 ? point() : null;
+          return;
+        }
+        if (e.button !== 0) return;
         cv.setPointerCapture(e.pointerId);
-        start(e.clientX, e.clientY);
+        last = [e.clientX, e.clientY];
       });
-      cv.addEventListener("pointermove", (e) => move(e.clientX, e.clientY));
-      cv.addEventListener("pointerup", () => (last = null));
-      cv.addEventListener("pointercancel", () => (last = null));
+      cv.addEventListener("pointermove", (e) => {
+        if (e.pointerType === "touch") {
+          if (!touches.has(e.pointerId)) return;
+          touches.set(e.pointerId, [e.clientX, e.clientY]);
+          if (touches.size < 2 || !last) return;
+          const p = point();
+          turnBy(p[0] - last[0], p[1] - last[1]);
+          last = p;
+          return;
+        }
+        if (!last) return;
+        turnBy(e.clientX - last[0], e.clientY - last[1]);
+        last = [e.clientX, e.clientY];
+      });
+      const end = (e) => {
+        touches.delete(e.pointerId);
+        last = touches.size >= 2 ? point() : null;
+      };
+      cv.addEventListener("pointerup", end);
+      cv.addEventListener("pointercancel", end);
+      // Two fingers on the canvas turn the scene instead of zooming the page.
+      cv.addEventListener("touchmove", (e) => {
+        if (e.touches.length >= 2) e.preventDefault();
+      }, { passive: false });
       cv.addEventListener(
         "wheel",
         (e) => {
+          if (!(e.ctrlKey || e.metaKey)) {
+            this.hintZoom();
+            return; // the page scrolls
+          }
           e.preventDefault();
-          this.distance *= Math.exp(Math.sign(e.deltaY) * 0.1);
-          this.draw();
+          this.zoom(Math.sign(e.deltaY));
         },
         { passive: false }
       );
       cv.addEventListener("dblclick", () => this.reset());
       cv.addEventListener("keydown", (e) => {
+        if (e.ctrlKey || e.metaKey || e.altKey) return;
         const step = 0.08;
         const keys = { ArrowLeft: [0, -1], ArrowRight: [0, 1], ArrowUp: [-1, 0], ArrowDown: [1, 0] };
-        if (!(e.key in keys)) return;
-        e.preventDefault();
-        const [ax, ay] = keys[e.key];
-        this.orient = qnormalize(qmul(qaxis([ax, ay, 0], step), this.orient));
-        this.draw();
+        if (e.key in keys) {
+          e.preventDefault();
+          const [ax, ay] = keys[e.key];
+          this.orient = qnormalize(qmul(qaxis([ax, ay, 0], step), this.orient));
+          this.draw();
+        } else if (e.key === "+" || e.key === "=") {
+          e.preventDefault();
+          this.zoom(-1);
+        } else if (e.key === "-" || e.key === "_") {
+          e.preventDefault();
+          this.zoom(1);
+        } else if (e.key === "0" || e.key === "Home") {
+          e.preventDefault();
+          this.reset();
+        }
       });
+    }
+
+    /** Zoom one step: in for a negative direction, out for a positive one. */
+    zoom(direction) {
+      const home = (this.data.camera || {}).distance || 4;
+      const radius = this.data.radius || 1;
+      this.distance = Math.min(home * 4, Math.max(radius * 0.3, this.distance * Math.exp(direction * 0.1)));
+      this.root.dataset.zoom = String(this.distance / home);
+      this.draw();
+    }
+
+    // A wheel over the scene scrolls the page; say once, briefly, how to zoom instead.
+    hintZoom() {
+      const hint = this.root.querySelector(".rot-zoom-hint");
+      if (!hint || hint.dataset.shown) return;
+      hint.dataset.shown = "1";
+      hint.hidden = false;
+      setTimeout(() => (hint.hidden = true), 2500);
     }
 
     reset() {
       this.orient = this.home.slice();
       this.distance = (this.data.camera || {}).distance || 4;
+      this.root.dataset.zoom = "1";
       this.draw();
     }
 
     bindControls() {
       const reset = this.root.querySelector(".rot-reset");
       if (reset) reset.addEventListener("click", () => this.reset());
+      const zin = this.root.querySelector(".rot-zoom-in");
+      if (zin) zin.addEventListener("click", () => this.zoom(-1));
+      const zout = this.root.querySelector(".rot-zoom-out");
+      if (zout) zout.addEventListener("click", () => this.zoom(1));
       if (!this.data.frames) return;
       const play = this.root.querySelector(".rot-play");
       const slider = this.root.querySelector(".rot-frame");
@@ -313,10 +409,11 @@
         this.setFrame(Number(slider.value));
         this.draw();
       });
+      // One state, in the button's name: "Play" or "Pause" (no aria-pressed on top of it).
+      play.removeAttribute("aria-pressed");
       play.addEventListener("click", () => {
         this.playing = !this.playing;
         play.textContent = this.playing ? "Pause" : "Play";
-        play.setAttribute("aria-pressed", String(this.playing));
         if (this.playing) this.tick();
       });
     }
@@ -330,21 +427,43 @@
     }
   }
 
-  function mountAll() {
-    document.querySelectorAll(".rot-scene:not([data-mounted])").forEach((root) => {
-      root.dataset.mounted = "1";
-      const script = root.querySelector("script[type='application/json']");
-      try {
-        const viewer = new Viewer(root, JSON.parse(script.textContent));
-        root.rotViewer = viewer;
-      } catch (err) {
-        root.dataset.error = String(err);
-        throw err;
-      }
-    });
+  function mount(root) {
+    if (root.dataset.mounted) return;
+    root.dataset.mounted = "1";
+    const script = root.querySelector("script[type='application/json']");
+    try {
+      root.rotViewer = new Viewer(root, JSON.parse(script.textContent));
+    } catch (err) {
+      root.dataset.error = String(err);
+      throw err;
+    }
   }
 
-  window.RotViewer = { mountAll, Viewer, qmul, qaxis, qnormalize, qmat3 };
+  // Scenes are set up when they come near the viewport, not all at page load.
+  let observer = null;
+  function mountAll() {
+    const roots = document.querySelectorAll(".rot-scene:not([data-mounted])");
+    if (!("IntersectionObserver" in window)) return roots.forEach(mount);
+    observer =
+      observer ||
+      new IntersectionObserver(
+        (entries) =>
+          entries.forEach((entry) => {
+            if (!entry.isIntersecting) return;
+            observer.unobserve(entry.target);
+            mount(entry.target);
+          }),
+        { rootMargin: "300px 0px" }
+      );
+    roots.forEach((root) => observer.observe(root));
+  }
+
+  // Redraw every scene when the reader switches between light and dark.
+  new MutationObserver(() =>
+    document.querySelectorAll(".rot-scene").forEach((root) => root.rotViewer && root.rotViewer.draw())
+  ).observe(document.documentElement, { attributes: true, attributeFilter: ["data-theme"] });
+
+  window.RotViewer = { mountAll, mount, Viewer, qmul, qaxis, qnormalize, qmat3, frameText };
   if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", mountAll);
   else mountAll();
 })();

@@ -81,13 +81,17 @@ class FramePlayer:
             data["labels"] = list(self.labels)
         payload = json.dumps(data, separators=(",", ":")).replace("</", "<\\/")
         alt = html.escape(self.alt, quote=True)
+        # What the frame slider announces before the player script takes over.
+        first = f"frame 1 of {len(self.frames)}, time 0.00 s"
+        if self.labels is not None:
+            first = f"{self.labels[0]} ({first})"
         parts = [
             '<figure class="rot-player">',
             f'<img src="{self.frames[0]}" alt="{alt}">',
             '<div class="rot-controls">'
-            '<button type="button" class="rot-play" aria-pressed="false">Play</button>'
+            '<button type="button" class="rot-play">Play</button>'
             f'<input type="range" class="rot-frame" min="0" max="{len(self.frames) - 1}" value="0" '
-            'aria-label="Animation frame">'
+            f'aria-label="Animation frame" aria-valuetext="{html.escape(first, quote=True)}">'
             '<span class="rot-frame-label"></span></div>',
             f'<script type="application/json">{payload}</script>',
             f"<figcaption>{self.caption}</figcaption>" if self.caption else "",

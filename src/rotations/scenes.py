@@ -323,27 +323,69 @@ class Scene:
                 data["frames"]["labels"] = self.frame_labels
         return data
 
-    def to_html(self, *, inline_viewer: bool | None = None) -> str:
-        """HTML for the book's viewer; inlines the viewer outside the book build (JupyterLab)."""
+    def still(self, *, width: int = 560, quality: int = 60) -> str:
+        """The scene's first frame as a small WebP data URI, rendered off screen.
+
+        The page shows it where the live viewer cannot run (no JavaScript, no WebGL 2) and
+        until the viewer is set up; ``width`` CSS pixels wide at the viewer's aspect.
+        """
+        import io
+
+        from PIL import Image
+
+        if width < 16:
+            raise ValueError(f"width must be at least 16 pixels, got {width}")
+        image = self.screenshot(0, window_size=(int(width), int(self.height)))
+        buffer = io.BytesIO()
+        Image.fromarray(image).save(buffer, format="WEBP", quality=int(quality), method=6)
+        return "data:image/webp;base64," + base64.b64encode(buffer.getvalue()).decode("ascii")
+
+    def to_html(self, *, inline_viewer: bool | None = None, still: bool = True) -> str:
+        """HTML for the book's viewer; inlines the viewer outside the book build (JupyterLab).
+
+        With ``still`` (the default) the figure carries a picture of the scene rendered at
+        build time, shown without JavaScript or WebGL 2 and until the viewer is set up.
+        """
         if inline_viewer is None:
             inline_viewer = os.environ.get("ROTBOOK_BUILD") != "1"
         payload = json.dumps(self.to_json(), separators=(",", ":")).replace("</", "<\\/")
         alt = html.escape(self.alt, quote=True)
-        controls = ['<button type="button" class="rot-reset">Reset view</button>']
+        controls = [
+            '<button type="button" class="rot-zoom-in" aria-label="Zoom in">+</button>',
+            '<button type="button" class="rot-zoom-out" aria-label="Zoom out">\u2212</button>',
+            '<button type="button" class="rot-reset">Reset view</button>',
+        ]
         if self.poses or self.morphs:
+            first = (
+                f"{self.frame_labels[0]} (frame 1 of {self.frame_count}, time 0.00 s)"
+                if self.frame_labels
+                else f"frame 1 of {self.frame_count}, time 0.00 s"
+            )
             controls = [
-                '<button type="button" class="rot-play" aria-pressed="false">Play</button>',
+                '<button type="button" class="rot-play">Play</button>',
                 f'<input type="range" class="rot-frame" min="0" max="{self.frame_count - 1}" '
-                'value="0" aria-label="Animation frame">',
+                f'value="0" aria-label="Animation frame" '
+                f'aria-valuetext="{html.escape(first, quote=True)}">',
                 '<span class="rot-frame-label"></span>',
                 *controls,
             ]
+        picture = (
+            f'<img class="rot-scene-still" src="{self.still()}" alt="{alt}" '
+            f'width="560" height="{int(self.height)}">'
+            if still
+            else ""
+        )
         parts = [
             f'<figure class="rot-scene" style="--rot-height:{int(self.height)}px">',
+            picture,
             f'<canvas role="img" aria-label="{alt}" tabindex="0"></canvas>',
-            '<p class="rot-scene-fallback" hidden>This 3D scene needs WebGL 2.</p>',
+            '<p class="rot-scene-note">A still picture of a 3D scene; with JavaScript and '
+            "WebGL 2 the reader can turn it.</p>",
             f'<div class="rot-controls">{"".join(controls)}'
-            '<span class="rot-hint">Drag to turn, scroll to zoom, double-click to reset.</span>'
+            '<span class="rot-hint">Drag, or two fingers on a touch screen, or arrow keys to '
+            "turn; Ctrl + wheel, + and \u2212 keys or buttons to zoom; 0 or double-click to reset."
+            "</span>"
+            '<span class="rot-zoom-hint" role="status" hidden>Ctrl + wheel zooms the scene.</span>'
             "</div>",
             f'<script type="application/json">{payload}</script>',
             f"<figcaption>{self.caption}</figcaption>" if self.caption else "",
