@@ -65,6 +65,21 @@ def on_builder_inited(app: Sphinx) -> None:
         app.add_js_file(js.name, defer="defer")
 
 
+def _is_mathjax(script) -> bool:
+    body = getattr(script, "attributes", {}).get("body", "") or ""
+    return "window.MathJax" in body or "mathjax/" in str(getattr(script, "filename", script) or "")
+
+
+def on_page_context_math(
+    app: Sphinx, pagename: str, templatename: str, context: dict, doctree
+) -> None:
+    # Sphinx loads MathJax on a page whose toctree includes pages with math (the first page
+    # includes them all); only a page with a formula of its own needs it.
+    body = context.get("body")
+    if body is not None and 'class="math' not in body and "script_files" in context:
+        context["script_files"] = [s for s in context["script_files"] if not _is_mathjax(s)]
+
+
 def _is_chapter(docname: str) -> bool:
     return docname.startswith(NOTEBOOK_DIR + "/")
 
@@ -220,5 +235,7 @@ def setup(app: Sphinx) -> dict:
     app.connect("config-inited", on_config_inited, priority=900)
     app.connect("builder-inited", on_builder_inited)
     app.connect("html-page-context", on_page_context)
+    # After sphinx.ext.mathjax (priority 500) has added its scripts.
+    app.connect("html-page-context", on_page_context_math, priority=800)
     app.connect("build-finished", on_build_finished)
     return {"version": "0.1", "parallel_read_safe": True, "parallel_write_safe": True}

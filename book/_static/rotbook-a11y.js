@@ -3,7 +3,13 @@
  *
  * A formula wider than its column (common on a phone) scrolls inside its own box; this script
  * makes such a box reachable by keyboard (tabindex 0) and names it, after MathJax has typeset
- * and again whenever the window changes width. Self-contained; no network.
+ * and again whenever the window changes width.
+ *
+ * A figure squeezed into a phone's column would shrink its labels below legibility: matplotlib
+ * draws them at 10 pt and the book saves figures at 100 dpi, so a label is 13.9 px at the
+ * picture's own size. A figure is never shown narrower than 9/13.9 of its own width (labels of
+ * at least 9 px); where the column is narrower, the figure scrolls sideways in its own
+ * keyboard-reachable box. Self-contained; no network.
  */
 (function () {
   "use strict";
@@ -49,24 +55,63 @@
     document.documentElement.dataset.rotFormulasFitted = "1";
   }
 
+  const MIN_SCALE = 9 / ((10 * 100) / 72);
+  const FIGURE_LABEL = "Figure; scroll sideways to see all of it";
+
+  function fitFigure(img) {
+    if (!img.naturalWidth) return;
+    const least = Math.ceil(img.naturalWidth * MIN_SCALE);
+    const box = img.parentElement.classList.contains("rot-figure-scroll") ? img.parentElement : null;
+    const room = (box || img).parentElement.clientWidth;
+    if (room < least && !box) {
+      const wrap = document.createElement("div");
+      wrap.className = "rot-figure-scroll";
+      wrap.tabIndex = 0;
+      wrap.setAttribute("role", "group");
+      wrap.setAttribute("aria-label", FIGURE_LABEL);
+      img.replaceWith(wrap);
+      wrap.appendChild(img);
+      img.style.width = `${least}px`;
+      img.style.maxWidth = "none";
+    } else if (room >= least && box) {
+      img.style.width = "";
+      img.style.maxWidth = "";
+      box.replaceWith(img);
+    }
+  }
+
+  function fitFigures() {
+    document.querySelectorAll(".cell_output img, figure img").forEach((img) => {
+      if (img.closest(".rot-scene, .rot-player")) return;
+      if (img.complete) fitFigure(img);
+      else img.addEventListener("load", () => fitFigure(img), { once: true });
+    });
+    document.documentElement.dataset.rotFiguresFitted = "1";
+  }
+
   let timer = null;
   function refit() {
     clearTimeout(timer);
-    timer = setTimeout(fitFormulas, 150);
+    timer = setTimeout(() => {
+      fitFigures();
+      if (document.querySelector(".math")) fitFormulas();
+    }, 150);
   }
 
   function whenTypeset() {
     if (!document.querySelector(".math")) return;
     const mj = window.MathJax;
-    if (mj && mj.startup && mj.startup.promise) {
-      mj.startup.promise.then(fitFormulas);
-      window.addEventListener("resize", refit);
-    } else {
-      setTimeout(whenTypeset, 100);
-    }
+    if (mj && mj.startup && mj.startup.promise) mj.startup.promise.then(fitFormulas);
+    else setTimeout(whenTypeset, 100);
   }
 
-  window.RotBookA11y = { fitFormulas };
-  if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", whenTypeset);
-  else whenTypeset();
+  function start() {
+    fitFigures();
+    whenTypeset();
+    window.addEventListener("resize", refit);
+  }
+
+  window.RotBookA11y = { fitFormulas, fitFigures };
+  if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", start);
+  else start();
 })();

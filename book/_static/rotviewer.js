@@ -111,7 +111,7 @@
   }
 
   const darkTheme = () => document.documentElement.dataset.theme === "dark";
-  // Scene background in dark mode, and the colour that dark lines (edges, wireframes) take there.
+  // Scene background in dark mode, and the colour that near-black lines and meshes take there.
   const DARK_BG = [0.09, 0.1, 0.12];
   const DARK_LINE = [0.86, 0.87, 0.9];
 
@@ -157,6 +157,9 @@
       this.bindMouse();
       this.bindControls();
       root.classList.add("rot-live");
+      // The still picture and its note give way to the live scene (also where the site's
+      // stylesheet is absent, as in JupyterLab).
+      root.querySelectorAll(".rot-scene-still, .rot-scene-note").forEach((e) => (e.hidden = true));
       this.resize();
       new ResizeObserver(() => this.resize()).observe(this.canvas);
       if (data.frames) this.setFrame(0);
@@ -265,8 +268,9 @@
       for (const m of ordered) {
         gl.depthMask(m.color[3] >= 1);
         gl.uniformMatrix4fv(this.loc.model, false, m.model);
+        // Near-black lines and meshes (edges, axes drawn in black) turn light on a dark page.
         const c = m.color;
-        const faint = m.lit === 0 && 0.3 * c[0] + 0.59 * c[1] + 0.11 * c[2] < 0.25;
+        const faint = 0.3 * c[0] + 0.59 * c[1] + 0.11 * c[2] < 0.25;
         gl.uniform4fv(this.loc.color, dark && faint ? DARK_LINE.concat([c[3]]) : c);
         gl.uniform1i(this.loc.lit, m.lit);
         gl.bindVertexArray(m.vao);
