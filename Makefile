@@ -57,6 +57,7 @@ test: setup system-test
 	@tools/stage.sh "notebooks: every chapter from a fresh kernel" $(PY) -m pytest -q tests -m notebooks
 	@tools/stage.sh "strict book build: -W -n --keep-going" $(MAKE) --no-print-directory html
 	@tools/stage.sh "browser: every page in headless chromium" $(PY) -m pytest -q tests -m browser
+	@$(PY) tools/report.py page-weights
 	@echo "make test: all stages passed"
 
 # --- working with the sources ------------------------------------------------------------------

@@ -4,6 +4,12 @@ Every page is opened over a local HTTP server. A page fails on a console error, 
 page error, a failed request or any request that leaves the local server; on a formula that
 MathJax did not typeset; on a 3D scene that draws a blank picture or does not turn when dragged;
 on an animation player that does not advance when Play is pressed.
+
+Accessibility: axe-core (vendored from npm in ``tests/vendor``, run offline) checks every page in
+the light and the dark theme against the WCAG 2.1 A and AA rules and fails on any critical or
+serious violation. A wheel over a scene must scroll the page (only Ctrl + wheel zooms); with
+JavaScript off every scene must show its still picture, caption and note; at 390 px nothing may
+be cut off, and every region that scrolls sideways must be reachable by keyboard.
 """
 
 from __future__ import annotations
@@ -46,7 +52,16 @@ def _pages() -> list[str]:
 PAGES = _pages()
 SCREENSHOTS = SITE.parent / "screenshots"
 BUDGET = 3 * 2**20
-WEIGHTS: dict[str, tuple[int, int]] = {}
+WEIGHTS: dict[str, tuple[int, int, float]] = {}
+AXE = ROOT / "tests" / "vendor" / "axe.min.js"
+AXE_TAGS = ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa"]
+
+
+def _scene_pages() -> list[str]:
+    return [n for n in PAGES if 'class="rot-scene"' in (SITE / n).read_text(errors="ignore")]
+
+
+SCENE_PAGES = _scene_pages()
 
 
 def _slug(name: str) -> str:
@@ -136,6 +151,14 @@ def test_page(name, server, browser):
     page = context.new_page()
     watch = PageWatch(page, server)
     page.goto(server + name, wait_until="load")
+    # Load-event time over loopback: from navigation start to the end of the load event.
+    try:
+        load_ms = page.evaluate(
+            "() => { const n = performance.getEntriesByType('navigation')[0];"
+            " return n ? n.loadEventEnd - n.startTime : -1; }"
+        )
+    except Exception:  # a page that redirects (index.html) has moved on already
+        load_ms = -1.0
     page.wait_for_load_state("networkidle")
     SCREENSHOTS.mkdir(parents=True, exist_ok=True)
     page.screenshot(path=str(SCREENSHOTS / f"{_slug(name)}-desktop.png"), full_page=True)
@@ -165,6 +188,9 @@ def test_page(name, server, browser):
         page.wait_for_function(
             "e => e.dataset.ready === '1' || e.dataset.error", arg=scene.element_handle()
         )
+        if scene.get_attribute("data-error"):
+            problems.append(f"scene {i} failed: {scene.get_attribute('data-error')}")
+            continue
         canvas = scene.locator("canvas")
         before = _image(canvas.screenshot())
         if before.std() < 3:
@@ -201,6 +227,7 @@ def test_page(name, server, browser):
     WEIGHTS[name] = (
         sum(watch.bytes.values()),
         sum(b for url, b in watch.bytes.items() if "/_static/" not in url),
+        load_ms,
     )
     context.close()
     assert not problems, f"{name}:\n  " + "\n  ".join(problems)
@@ -213,25 +240,41 @@ def test_page_at_phone_width(name, server, browser):
     page = context.new_page()
     page.goto(server + name, wait_until="load")
     page.wait_for_load_state("networkidle")
+    _typeset(page)
     overflow = page.evaluate(
         "document.documentElement.scrollWidth - document.documentElement.clientWidth"
     )
+    clipped = page.evaluate(CLIPPED_JS)
+    unreachable = page.evaluate(UNREACHABLE_SCROLL_JS)
+    small = page.evaluate(SMALL_FIGURE_TEXT_JS)
     SCREENSHOTS.mkdir(parents=True, exist_ok=True)
     page.screenshot(path=str(SCREENSHOTS / f"{_slug(name)}-phone.png"), full_page=True)
     context.close()
     assert overflow <= 1, f"{name} is {overflow} px wider than a 390 px phone screen"
+    assert not clipped, f"{name}: cut off at 390 px:\n  " + "\n  ".join(clipped)
+    assert not small, f"{name}: figures whose labels fall below 9 px at 390 px:\n  " + "\n  ".join(
+        small
+    )
+    assert not unreachable, (
+        f"{name}: regions that scroll sideways but cannot be reached by keyboard:\n  "
+        + "\n  ".join(unreachable)
+    )
 
 
 def test_page_weights_within_budget():
-    """Every page's total transfer (HTML, images, frames, scene data, shared assets) <= 3 MB."""
+    """Every page's total transfer (HTML, images, frames, scene data, shared assets) <= 3 MB.
+
+    ``_build/page_weights.txt`` also gives each page's load-event time over loopback (one load
+    on a shared machine: a rough figure, for comparing pages with each other).
+    """
     assert WEIGHTS, "no page weights recorded (did test_page run?)"
-    lines = [f"{'page':50s} {'total KB':>10s} {'own KB':>10s}"]
-    for name, (total, own) in sorted(WEIGHTS.items(), key=lambda kv: -kv[1][0]):
-        lines.append(f"{name:50s} {total / 1024:10.0f} {own / 1024:10.0f}")
+    lines = [f"{'page':50s} {'total KB':>10s} {'own KB':>10s} {'load ms':>9s}"]
+    for name, (total, own, load_ms) in sorted(WEIGHTS.items(), key=lambda kv: -kv[1][0]):
+        lines.append(f"{name:50s} {total / 1024:10.0f} {own / 1024:10.0f} {load_ms:9.0f}")
     report = "\n".join(lines)
     (SITE.parent / "page_weights.txt").write_text(report + "\n")
     print(report)
-    heavy = {n: t for n, (t, _) in WEIGHTS.items() if t > BUDGET}
+    heavy = {n: t for n, (t, _, _) in WEIGHTS.items() if t > BUDGET}
     assert not heavy, f"pages over {BUDGET / 2**20:.0f} MB: {heavy}"
 
 
@@ -318,3 +361,322 @@ def test_chapter_downloads_are_valid_notebooks(server, browser):
     notebook = nbformat.reads(body.decode(), as_version=4)
     assert any(c.cell_type == "code" for c in notebook.cells)
     context.close()
+
+
+# ---- accessibility ----------------------------------------------------------------------------
+
+# Elements cut off at the right by an ancestor that hides overflow, or running past the screen
+# with no scroll box of their own.
+CLIPPED_JS = """() => {
+  const out = [];
+  const vw = document.documentElement.clientWidth;
+  const sel = ["mjx-container", "img", "table", "canvas", "pre", "svg"]
+    .map((tag) => `article.bd-article ${tag}`).join(", ");
+  for (const el of document.querySelectorAll(sel)) {
+    const r = el.getBoundingClientRect();
+    if (r.width === 0 || r.height === 0) continue;
+    if (el.closest("mjx-assistive-mml")) continue;
+    let a = el.parentElement;
+    let scrolls = false;
+    while (a && a !== document.body) {
+      const style = getComputedStyle(a);
+      const ox = style.overflowX;
+      if (ox === "auto" || ox === "scroll") { scrolls = true; break; }
+      // overflow does not apply to inline boxes (MathJax's span.math has overflow: hidden)
+      if ((ox === "hidden" || ox === "clip") && style.display !== "inline") {
+        const ar = a.getBoundingClientRect();
+        if (r.right > ar.right + 1 || r.left < ar.left - 1) {
+          const what = (el.textContent || el.getAttribute("src") || "").trim().slice(0, 50);
+          const by = `${a.tagName.toLowerCase()}.${[...a.classList].join(".")}`;
+          out.push(`${el.tagName.toLowerCase()} ${what} cut off by ${by}`);
+          break;
+        }
+      }
+      a = a.parentElement;
+    }
+    if (!scrolls && r.right > vw + 1) {
+      out.push(`${el.tagName.toLowerCase()} runs ${Math.round(r.right - vw)} px past the screen`);
+    }
+  }
+  return out;
+}"""
+
+# Boxes that scroll sideways whose content the keyboard cannot reach (axe's
+# scrollable-region-focusable rule, checked here at phone width).
+UNREACHABLE_SCROLL_JS = """() => {
+  const focusable = "a[href], button, input, select, textarea, summary, [tabindex]";
+  const out = [];
+  for (const el of document.querySelectorAll("article.bd-article *")) {
+    if (el.scrollWidth <= el.clientWidth + 1) continue;
+    const ox = getComputedStyle(el).overflowX;
+    if (ox !== "auto" && ox !== "scroll") continue;
+    if (el.closest("mjx-assistive-mml")) continue;
+    if (el.tabIndex >= 0 || el.querySelector(focusable)) continue;
+    out.push(`${el.tagName.toLowerCase()}.${[...el.classList].join(".")}: `
+      + (el.textContent || "").trim().slice(0, 50));
+  }
+  return out;
+}"""
+
+
+# matplotlib draws labels at 10 pt and the book's figures are saved at 100 dpi (13.9 px at the
+# picture's own size): a figure shown below 9/13.9 of its width has labels under 9 px.
+SMALL_FIGURE_TEXT_JS = """() => {
+  const least = 9 / (10 * 100 / 72);
+  const out = [];
+  for (const img of document.querySelectorAll(
+    "article.bd-article .cell_output img, article.bd-article figure img")) {
+    if (img.closest(".rot-scene, .rot-player") || !img.naturalWidth) continue;
+    const scale = img.getBoundingClientRect().width / img.naturalWidth;
+    if (scale < least - 0.005) {
+      out.push(`${(img.getAttribute("alt") || img.src).slice(0, 60)}: labels at `
+        + `${(13.9 * scale).toFixed(1)} px`);
+    }
+  }
+  return out;
+}"""
+
+
+def _typeset(page) -> None:
+    if page.locator(".math").count():
+        page.wait_for_function("window.MathJax && MathJax.startup && MathJax.startup.promise")
+        page.evaluate("MathJax.startup.promise")
+        page.wait_for_function(
+            "document.documentElement.dataset.rotFormulasFitted === '1'", timeout=10000
+        )
+    page.wait_for_function("document.documentElement.dataset.rotFiguresFitted === '1'")
+
+
+def _axe(page) -> list[dict]:
+    page.add_script_tag(path=str(AXE))
+    result = page.evaluate(
+        "tags => axe.run(document,"
+        " {runOnly: {type: 'tag', values: tags}, resultTypes: ['violations']})",
+        AXE_TAGS,
+    )
+    return result["violations"]
+
+
+def test_axe_is_vendored():
+    head = AXE.read_text()[:200]
+    assert "axe v4" in head, "tests/vendor/axe.min.js is not axe-core 4"
+    assert (AXE.parent / "axe-core.LICENSE").exists()
+
+
+@pytest.mark.parametrize("theme", ["light", "dark"])
+@pytest.mark.parametrize("name", PAGES)
+def test_axe_wcag21_aa(name, theme, server, browser):
+    """No critical or serious WCAG 2.1 A/AA violation, with every scene live."""
+    context = browser.new_context(viewport={"width": 1280, "height": 900}, color_scheme=theme)
+    page = context.new_page()
+    page.goto(server + name, wait_until="load")
+    page.wait_for_load_state("networkidle")
+    assert page.evaluate("document.documentElement.dataset.theme") == theme
+    _typeset(page)
+    # Scenes are set up as they scroll near; set them all up so axe sees their controls.
+    page.evaluate(
+        "() => window.RotViewer && document.querySelectorAll('.rot-scene')"
+        ".forEach(e => RotViewer.mount(e))"
+    )
+    if theme == "dark":
+        SCREENSHOTS.mkdir(parents=True, exist_ok=True)
+        page.screenshot(path=str(SCREENSHOTS / f"{_slug(name)}-dark.png"), full_page=True)
+    violations = _axe(page)
+    context.close()
+    bad = [
+        f"{v['impact']} {v['id']}: {v['help']} ({len(v['nodes'])}x, e.g. "
+        + ", ".join(" ".join(n["target"]) for n in v["nodes"][:3])
+        + ")"
+        for v in violations
+        if v["impact"] in ("critical", "serious")
+    ]
+    assert not bad, f"{name} ({theme}):\n  " + "\n  ".join(bad)
+
+
+def test_math_is_readable_by_screen_readers(server, browser):
+    """Every formula carries MathML (MathJax's assistive-mml) beside the glyphs it draws."""
+    name = next(n for n in PAGES if (SITE / n).read_text(errors="ignore").count('class="math'))
+    context = browser.new_context()
+    page = context.new_page()
+    page.goto(server + name, wait_until="load")
+    _typeset(page)
+    counts = page.evaluate(
+        "() => [document.querySelectorAll('mjx-container').length,"
+        " document.querySelectorAll('mjx-container mjx-assistive-mml math').length]"
+    )
+    context.close()
+    assert counts[0] > 0 and counts[0] == counts[1], f"{name}: {counts}"
+
+
+@pytest.mark.skipif(not SCENE_PAGES, reason="no page with a 3D scene")
+def test_wheel_over_a_scene_scrolls_the_page(server, browser):
+    """A wheel scrolls the page, Ctrl + wheel and the +/- keys zoom, 0 resets."""
+    context = browser.new_context(viewport={"width": 1280, "height": 900})
+    page = context.new_page()
+    watch = PageWatch(page, server)
+    page.goto(server + SCENE_PAGES[0], wait_until="load")
+    scene = page.locator(".rot-scene").first
+    scene.scroll_into_view_if_needed()
+    page.wait_for_function("e => e.dataset.ready === '1'", arg=scene.element_handle())
+    box = scene.locator("canvas").bounding_box()
+    page.evaluate("y => window.scrollBy(0, y)", box["y"] - 100)
+    box = scene.locator("canvas").bounding_box()
+    page.mouse.move(box["x"] + box["width"] / 2, box["y"] + box["height"] / 2)
+    before = page.evaluate("window.scrollY")
+    page.mouse.wheel(0, 300)
+    page.wait_for_timeout(400)
+    after = page.evaluate("window.scrollY")
+    assert after > before + 50, f"a wheel over a scene did not scroll the page ({before}->{after})"
+    assert scene.get_attribute("data-zoom") in (None, "1"), "a plain wheel zoomed the scene"
+    box = scene.locator("canvas").bounding_box()
+    page.evaluate("y => window.scrollBy(0, y)", box["y"] - 100)
+    box = scene.locator("canvas").bounding_box()
+    scrolled = page.evaluate("window.scrollY")
+    page.mouse.move(box["x"] + box["width"] / 2, box["y"] + box["height"] / 2)
+    page.keyboard.down("Control")
+    page.mouse.wheel(0, -300)
+    page.keyboard.up("Control")
+    page.wait_for_timeout(200)
+    assert float(scene.get_attribute("data-zoom") or 1) < 1, "Ctrl + wheel did not zoom in"
+    assert page.evaluate("window.scrollY") == scrolled, "Ctrl + wheel scrolled the page"
+    scene.locator("canvas").focus()
+    page.keyboard.press("0")
+    assert float(scene.get_attribute("data-zoom")) == 1, "0 did not reset the view"
+    page.keyboard.press("-")
+    assert float(scene.get_attribute("data-zoom")) > 1, "the - key did not zoom out"
+    scene.locator(".rot-zoom-in").click()
+    scene.locator(".rot-zoom-in").click()
+    assert float(scene.get_attribute("data-zoom")) < 1, "the + button did not zoom in"
+    hint = scene.locator(".rot-hint").inner_text()
+    assert "arrow keys" in hint and "Ctrl + wheel" in hint, hint
+    context.close()
+    assert not watch.problems, watch.problems
+
+
+@pytest.mark.skipif(not SCENE_PAGES, reason="no page with a 3D scene")
+@pytest.mark.parametrize("name", SCENE_PAGES)
+def test_scenes_show_a_still_picture_without_javascript(name, server, browser):
+    context = browser.new_context(
+        viewport={"width": 1280, "height": 900}, java_script_enabled=False
+    )
+    page = context.new_page()
+    page.goto(server + name, wait_until="load")
+    scenes = page.locator(".rot-scene")
+    problems = []
+    for i in range(scenes.count()):
+        scene = scenes.nth(i)
+        scene.scroll_into_view_if_needed()
+        still = scene.locator("img.rot-scene-still")
+        if not still.count() or not still.is_visible():
+            problems.append(f"scene {i}: no visible still picture")
+            continue
+        if not still.evaluate("img => img.complete && img.naturalWidth > 0"):
+            problems.append(f"scene {i}: the still picture did not load")
+        if not (still.get_attribute("alt") or "").strip():
+            problems.append(f"scene {i}: the still picture has no alt text")
+        if scene.locator("canvas").is_visible():
+            problems.append(f"scene {i}: an empty canvas is shown")
+        if scene.locator(".rot-controls").is_visible():
+            problems.append(f"scene {i}: dead controls are shown")
+        if not scene.locator(".rot-scene-note").is_visible():
+            problems.append(f"scene {i}: no note saying the picture is still")
+        caption = scene.locator("figcaption")
+        if caption.count() and not caption.is_visible():
+            problems.append(f"scene {i}: the caption is hidden")
+        if _image(still.screenshot()).std() < 3:
+            problems.append(f"scene {i}: the still picture is blank")
+    if scenes.count():
+        SCREENSHOTS.mkdir(parents=True, exist_ok=True)
+        scenes.first.screenshot(path=str(SCREENSHOTS / f"{_slug(name)}-nojs-scene.png"))
+    context.close()
+    assert not problems, f"{name}:\n  " + "\n  ".join(problems)
+
+
+def test_playground_numbers_without_webgl(server, browser):
+    """Without WebGL the scene stays a still picture and the readouts still follow the sliders."""
+    pages = [p for p in PAGES if "playground" in p]
+    assert pages, "no playground page in the site"
+    context = browser.new_context(viewport={"width": 1280, "height": 900})
+    # A browser without WebGL 2: every request for a WebGL context fails.
+    context.add_init_script(
+        """(() => { const get = HTMLCanvasElement.prototype.getContext;
+             HTMLCanvasElement.prototype.getContext = function (kind, ...rest) {
+               return /webgl/.test(kind) ? null : get.call(this, kind, ...rest); }; })()"""
+    )
+    page = context.new_page()
+    watch = PageWatch(page, server)
+    page.goto(server + pages[0], wait_until="load")
+    root = page.locator(".rot-playground")
+    page.wait_for_function("e => e.dataset.ready === '1'", arg=root.element_handle())
+    scene = root.locator(".rot-scene")
+    scene.scroll_into_view_if_needed()
+    page.wait_for_function("e => e.dataset.ready === 'nogl'", arg=scene.element_handle())
+    page.evaluate(
+        """root => { const s = root.querySelector("input[name=pitch]");
+             s.value = "90"; s.dispatchEvent(new Event("input", {bubbles: true})); }""",
+        root.element_handle(),
+    )
+    q = json.loads(root.locator(".rot-pg-quaternion").get_attribute("data-value"))
+    locked = "rot-pg-locked" in (root.locator(".rot-pg-lock").get_attribute("class") or "")
+    still = scene.locator("img.rot-scene-still").is_visible()
+    note = scene.locator(".rot-scene-note").inner_text()
+    context.close()
+    assert not watch.problems, watch.problems
+    assert still, "without WebGL the scene's still picture is not shown"
+    assert "no WebGL" in note, note
+    half = np.sqrt(0.5)
+    assert np.allclose(np.abs(q), [half, 0, half, 0], atol=1e-9), q
+    assert locked, "pitch 90 degrees did not show gimbal lock without WebGL"
+
+
+def test_players_expose_one_state_and_meaningful_frames(server, browser):
+    """Play/Pause is one named button (no pressed state); frame sliders say frame and time."""
+    names = [n for n in PAGES if 'class="rot-play"' in (SITE / n).read_text(errors="ignore")]
+    if not names:
+        pytest.skip("no animation on any page")
+    context = browser.new_context(viewport={"width": 1280, "height": 900})
+    page = context.new_page()
+    page.goto(server + names[0], wait_until="load")
+    player = page.locator(".rot-player, .rot-scene:has(.rot-play)").first
+    player.scroll_into_view_if_needed()
+    page.wait_for_function("e => e.dataset.ready === '1'", arg=player.element_handle())
+    play = player.locator(".rot-play")
+    assert play.get_attribute("aria-pressed") is None
+    play.click()
+    assert play.inner_text() == "Pause" and play.get_attribute("aria-pressed") is None
+    play.click()
+    text = player.locator(".rot-frame").get_attribute("aria-valuetext") or ""
+    context.close()
+    assert "frame" in text and "time" in text, text
+
+
+def test_every_control_shows_a_focus_ring(server, browser):
+    """Theme buttons (the menu, Download, search, theme) and the book's own controls."""
+    name = SCENE_PAGES[0] if SCENE_PAGES else "book/intro.html"
+    context = browser.new_context(viewport={"width": 1280, "height": 900})
+    page = context.new_page()
+    page.goto(server + name, wait_until="load")
+    page.evaluate(
+        "() => window.RotViewer && document.querySelectorAll('.rot-scene')"
+        ".forEach(e => RotViewer.mount(e))"
+    )
+    page.keyboard.press("Tab")  # keyboard modality: focus() now shows :focus-visible
+    selectors = [
+        ".sidebar-toggle.primary-toggle", ".dropdown-toggle", ".theme-switch-button",
+        ".rot-download a", "details summary", ".rot-scene canvas", ".rot-scene .rot-reset",
+        ".rot-scene .rot-zoom-in",
+    ]  # fmt: skip
+    missing = []
+    for selector in selectors:
+        target = page.locator(selector).locator("visible=true").first
+        if not target.count():
+            continue
+        target.focus()
+        ring = target.evaluate(
+            "e => { const s = getComputedStyle(e);"
+            " return s.outlineStyle !== 'none' && parseFloat(s.outlineWidth) >= 2; }"
+        )
+        if not ring:
+            missing.append(selector)
+    context.close()
+    assert not missing, f"{name}: no visible focus ring on {missing}"

@@ -35,6 +35,8 @@ class Page(HTMLParser):
         self.headings: list[int] = []
         self.anchors: list[dict] = []
         self.scene_json: list[int] = []
+        self.scripts: list[str] = []
+        self.has_math = False
         self._anchor: dict | None = None
         self._in_main = 0
         self._json_script = False
@@ -53,6 +55,10 @@ class Page(HTMLParser):
             self._in_main += 1
         if tag == "img":
             self.images.append(a)
+        if tag == "script" and a.get("src"):
+            self.scripts.append(a["src"])
+        if "math" in (a.get("class") or "").split():
+            self.has_math = True
         if self._in_main and re.fullmatch(r"h[1-6]", tag):
             self.headings.append(int(tag[1]))
         if tag == "a" and a.get("href"):
@@ -175,3 +181,24 @@ def test_scene_data_within_budget():
         if size > SCENE_BUDGET
     ]
     assert not heavy, "\n".join(heavy)
+
+
+def test_mathjax_only_on_pages_with_math():
+    """MathJax (about 1 MB with its fonts) loads only where a formula needs it, and always there."""
+    wrong = []
+    for name, page in PAGES.items():
+        loads = any("mathjax" in src for src in page.scripts)
+        if loads != page.has_math:
+            wrong.append(f"{name}: math {page.has_math}, loads MathJax {loads}")
+    assert not wrong, "\n".join(wrong)
+
+
+def test_the_site_has_a_favicon():
+    assert (SITE / "favicon.ico").exists(), "no /favicon.ico for pages without an icon link"
+    missing = [
+        name
+        for name, page in PAGES.items()
+        if name != "index.html"  # the redirect to the first page
+        and not any(tag == "link" and "favicon" in value for value, tag in page.links)
+    ]
+    assert not missing, "pages without an icon link:\n" + "\n".join(missing)

@@ -44,6 +44,11 @@ def run_axe(page) -> list[dict]:
         "() => window.MathJax && MathJax.startup && MathJax.startup.promise"
         " ? MathJax.startup.promise : null"
     )
+    # Scenes mount lazily as they scroll near; mount them all so axe sees their live controls.
+    page.evaluate(
+        "() => window.RotViewer && RotViewer.mount && document.querySelectorAll('.rot-scene')"
+        ".forEach(e => RotViewer.mount(e))"
+    )
     page.add_script_tag(path=str(AXE))
     result = page.evaluate(
         "tags => axe.run(document,"

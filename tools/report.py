@@ -24,5 +24,15 @@ def exec_times() -> None:
     print(f"  {'total':45s} {'':>6s} {total:8.1f}")
 
 
+def page_weights() -> None:
+    """The browser test's per-page transfer and load-event times (``_build/page_weights.txt``)."""
+    path = ROOT / "_build" / "page_weights.txt"
+    if not path.exists():
+        print("no page weights recorded (the browser test writes them)")
+        return
+    print("Page weights and load-event times over loopback (written by the browser test):")
+    print(path.read_text(), end="")
+
+
 if __name__ == "__main__":
-    {"exec-times": exec_times}[sys.argv[1]]()
+    {"exec-times": exec_times, "page-weights": page_weights}[sys.argv[1]]()

@@ -62,8 +62,9 @@
     if (!img.naturalWidth) return;
     const least = Math.ceil(img.naturalWidth * MIN_SCALE);
     const box = img.parentElement.classList.contains("rot-figure-scroll") ? img.parentElement : null;
-    const room = (box || img).parentElement.clientWidth;
-    if (room < least && !box) {
+    // Shown width now (a free image is bounded by its column), or room in the scroll box.
+    const room = box ? box.clientWidth : img.getBoundingClientRect().width;
+    if (room < least - 0.5 && !box) {
       const wrap = document.createElement("div");
       wrap.className = "rot-figure-scroll";
       wrap.tabIndex = 0;
