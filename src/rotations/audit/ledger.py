@@ -434,8 +434,11 @@ def _canonical_conversions() -> CheckResult:
 
 
 def _double_cover() -> CheckResult:
-    z = [0.0, 0.0, 1.0]
-    q0, q360, q720 = (rt.quaternion_from_axis_angle(z, a) for a in (0, 2 * np.pi, 4 * np.pi))
+    # The path followed continuously, (cos(a/2), sin(a/2) z): the conversions return the
+    # canonical sign, which would hide the double cover.
+    q0, q360, q720 = (
+        np.array([np.cos(a / 2), 0, 0, np.sin(a / 2)]) for a in (0, 2 * np.pi, 4 * np.pi)
+    )
     qs = rt.random_quaternion(100, _rng(31))
     same = float(np.abs(rt.matrix_from_quaternion(-qs) - rt.matrix_from_quaternion(qs)).max())
     ok = abs(np.linalg.norm(q360 - q0) - 2) < 1e-12 and np.linalg.norm(q720 - q0) < 1e-12

@@ -438,12 +438,20 @@ def belt_frames(
     """
     s = np.linspace(0.0, 1.0, n_segments + 1)
     x = np.array([1.0, 0.0, 0.0])
+
+    def turn(axis: NDArray[np.float64], angle: NDArray[np.float64]) -> NDArray[np.float64]:
+        # (cos(a/2), sin(a/2) axis), followed continuously: the conversions return the
+        # canonical sign and would fold the path back at every half turn.
+        half = 0.5 * np.asarray(angle)[..., None]
+        v = np.sin(half) * axis
+        return np.concatenate([np.broadcast_to(np.cos(half), (*v.shape[:-1], 1)), v], axis=-1)
+
     t = np.linspace(0.0, 1.0, twist_frames)[:, None]
-    twist = quaternion_from_axis_angle(x, 4 * np.pi * t * s)
+    twist = turn(x, 4 * np.pi * t * s)
     lam = np.linspace(0.0, 1.0, untwist_frames)
     n = np.stack([np.cos(np.pi * lam), np.sin(np.pi * lam), np.zeros_like(lam)], axis=1)
-    base = quaternion_from_axis_angle(x, 2 * np.pi * s)  # (S, 4)
-    swing = quaternion_from_axis_angle(n[:, None, :], 2 * np.pi * s[None, :])
+    base = turn(x, 2 * np.pi * s)  # (S, 4)
+    swing = turn(n[:, None, :], 2 * np.pi * s[None, :])
     untwist = quaternion_multiply(base[None], swing)
     return s, np.concatenate([twist, untwist])
 
