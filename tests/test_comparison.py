@@ -6,6 +6,8 @@ measures, reports and decides as specified, the decisions on synthetic inputs.
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -412,22 +414,54 @@ def test_timing_row_applies_the_interval_rule():
 def test_store_row_is_decided_by_structure():
     m = verdict._measure_store(verdict.Context(verdict.Config(storage_n=10)))
     row = verdict._decide_store(m, verdict.THRESHOLD)
+    reps = m["reps"]
     assert row.winner == "quaternion"
-    # Every three-number representation has a singular set (Stuelpnagel 1964).
-    for rep, n in m["numbers"].items():
-        assert m["singular"][rep] == (verdict.SINGULAR_SETS[rep] is not None)
-        if n == 3:
-            assert m["singular"][rep], rep
-    # Without its singular set the rotation vector (3 numbers) would win.
-    m2 = m | {"singular": m["singular"] | {"rotation vector": False}}
-    assert verdict._decide_store(m2, verdict.THRESHOLD).winner == "rotation vector"
+    # The three-number rivals of the parametrization table are all in the row.
+    assert {"rotation vector", "Gibbs", "MRP", "Cayley", "Euler angles"} <= set(reps)
+    for rep in ("rotation vector", "Gibbs", "MRP", "Cayley", "Euler angles"):
+        assert rep in row.reason
+    # Every three-number representation is singular or jumps (Stuelpnagel 1964): none is
+    # global and continuous; the quaternion and the matrix are.
+    for rep, v in reps.items():
+        if v["numbers"] == 3:
+            assert not verdict.continuous(v), rep
+    assert verdict.continuous(reps["quaternion"]) and verdict.continuous(reps["matrix"])
+    # The table marks the canonical MRP and rotation vector as not singular: they jump instead.
+    assert not reps["MRP"]["singular"] and reps["MRP"]["jumps"]
+    assert not reps["rotation vector"]["singular"] and reps["rotation vector"]["jumps"]
+    # The best three-number choice: MRP (composition closed-form, unlike the rotation vector).
+    assert verdict.best_three(reps) == "MRP" and "best three-number choice MRP" in row.reason
+    # If the MRP did not have to jump it would win with 3 numbers; if it were singular, the
+    # rotation vector would be the best three-number choice.
+    m2 = m | {"reps": reps | {"MRP": reps["MRP"] | {"jumps": False}}}
+    assert verdict._decide_store(m2, verdict.THRESHOLD).winner == "MRP"
+    assert verdict.best_three(reps | {"MRP": reps["MRP"] | {"singular": True}}) == (
+        "rotation vector"
+    )
+    # The storage arrays hold as many numbers as the table says.
+    for rep, n in m["stored"].items():
+        assert reps[rep]["numbers"] == n
+
+
+def test_accuracy_guard_turns_a_less_accurate_winner_into_a_tie():
+    fast = [1.0, 1.01, 0.99, 1.0, 1.02] * 4
+    res = _side_by_side({"quaternion": fast, "matrix": list(3 * np.array(fast))})
+    m = {
+        "integration_timing": res,
+        "integration_angle_error": {"quaternion": 1e-6, "matrix": 1e-6},
+        "integration_drift_float32": {"quaternion": 1e-7, "matrix": 1e-5},
+        "integration_steps": 100, "integration_gyro_steps": 100,
+    }  # fmt: skip
+    assert verdict._decide_integrate(m, 2.0).winner == "quaternion"
+    worse = m | {"integration_angle_error": {"quaternion": 1e-5, "matrix": 1e-6}}
+    assert verdict._decide_integrate(worse, 2.0).winner == "tie: quaternion / matrix"
 
 
 # The verdict's own timing configuration (a smaller batch puts some ratios close to the
 # threshold, where a row can rightly fall either side); the other measurements are small.
-SMALL = verdict.Config(
-    n_large=verdict.LIGHT.n_large, repeats=verdict.LIGHT.repeats, min_time=verdict.LIGHT.min_time,
-    drift_steps=300, interp_pairs=8, group_samples=50, storage_n=100,
+SMALL = dataclasses.replace(
+    verdict.LIGHT, drift_steps=300, interp_pairs=8, group_samples=50, storage_n=100,
+    gyro_seconds=2.0,
 )  # fmt: skip
 
 
@@ -440,6 +474,28 @@ def test_verdict_is_the_same_when_measured_twice():
     assert not differ, differ
     for r in first:
         assert r.rule and any(ch.isdigit() for ch in r.reason), r
+    # The rows of the later chapters are in the table, decided from per-repeat samples.
+    names = [r.task for r in first]
+    assert {"estimate from measurements", "average", "integrate angular velocity"} <= set(names)
+
+
+def test_new_rows_read_the_chapters_measurements():
+    m = verdict.collect_measurements(SMALL, tasks=[t for t in verdict.TASKS if t.name in (
+        "integrate angular velocity", "estimate from measurements", "average")])  # fmt: skip
+    integ = m["integrate angular velocity"]
+    res = integ["integration_timing"]
+    assert set(res.samples) == {"quaternion", "matrix"} and res.repeats == SMALL.repeats
+    assert res.n == SMALL.integration_steps == integ["integration_steps"]
+    # The exact schemes of both representations follow the same coning attitude.
+    err = integ["integration_angle_error"]
+    assert abs(err["quaternion"] - err["matrix"]) < 1e-12
+    est, avg = m["estimate from measurements"], m["average"]
+    assert est["timing"].n == SMALL.wahba_problems and avg["timing"].n == SMALL.average_sets
+    assert set(est["candidates"]["quaternion"]) <= set(est["timing"].samples)
+    assert est["max difference"] < 1e-9 and avg["max difference"] < 1e-9
+    rows = verdict.build_verdict(m, tasks=[t for t in verdict.TASKS if t.name in m])
+    for r in rows:
+        assert f"{SMALL.repeats} interleaved repeats" in r.reason, r
 
 
 def test_a_task_from_elsewhere_joins_the_table():

@@ -417,10 +417,14 @@ def test_comparison_measurements_have_the_verdict_fields():
     assert row["task"] == "estimate from measurements"
     assert set(row["time"]) == {"matrix", "quaternion"} and row["interval"][0] <= row["ratio"]
     assert row["ratio"] <= row["interval"][1]
+    # The per-repeat samples, for the verdict's bootstrap rule.
+    assert row["timing"].repeats == 3 and set(row["timing"].samples) == set(ce.WAHBA_CANDIDATES)
+    assert set(row["candidates"]["quaternion"]) == {"Davenport q-method", "QUEST"}
     avg = ce.averaging_accuracy(n=50)
     acost = ce.averaging_cost(n_sets=20, n_rotations=10, repeats=3, min_time=1e-4)
     arow = ce.average_measurements(acost, avg)
     assert arow["task"] == "average" and acost["max difference"] < 1e-12
+    assert set(arow["timing"].samples) == set(arow["candidates"].values())
     d = arow["distance clustered"]
     assert d["Euler ZYX angles"] > 1.0 > 1e-3 > d["chordal (quaternion)"]
     assert abs(d["chordal (quaternion)"] - d["projected matrix mean"]) < 1e-12

@@ -250,6 +250,10 @@ def test_verdict_measurements_shape() -> None:
     lo, hi = m["integration_ratio_interval"]
     assert 0 < lo <= m["integration_ratio"] <= hi
     assert m["integration_angle_error"]["quaternion"] > 0
+    # The exact schemes' interleaved samples, for the verdict's bootstrap rule.
+    res = m["integration_timing"]
+    assert set(res.samples) == {"quaternion", "matrix"} and res.repeats == 3 and res.n == 2000
+    assert min(res.samples["matrix"]) * 1e9 / 2000 == pytest.approx(m["integration_ns"]["matrix"])
 
 
 # ---- derivations -----------------------------------------------------------------------------

@@ -207,7 +207,9 @@ def wahba_cost(
     dict
         ``n_problems``, ``n_vectors``, ``repeats``; ``seconds`` (median per call of the batch)
         and ``us per problem`` by candidate; ``ratios``: ``{name: (median, lo, hi)}`` of each
-        candidate's time over the SVD's; ``representation`` by candidate.
+        candidate's time over the SVD's; ``representation`` by candidate; ``timing``: the
+        :class:`~rotations.comparison.timing.SideBySide` with the interleaved per-repeat samples
+        (what the verdict's bootstrap rule reads).
     """
     from .. import _estimation_kernels as E
 
@@ -229,6 +231,7 @@ def wahba_cost(
         "us per problem": {k: v * 1e6 / n_problems for k, v in res.seconds.items()},
         "ratios": {k: ratio_interval(res.samples, k, ref) for k in thunks},
         "representation": {k: rep for k, (rep, _) in WAHBA_CANDIDATES.items()},
+        "timing": res,
     }
 
 
@@ -293,7 +296,8 @@ def averaging_cost(
     -------
     dict
         ``n_sets``, ``n_rotations``, ``repeats``, ``seconds``, ``us per set``, ``ratios``
-        (``{name: (median, lo, hi)}`` over the matrix path) and ``max difference``.
+        (``{name: (median, lo, hi)}`` over the matrix path), ``max difference`` and ``timing``
+        (the :class:`~rotations.comparison.timing.SideBySide` with the per-repeat samples).
     """
     from .. import _estimation_kernels as E
 
@@ -323,6 +327,7 @@ def averaging_cost(
         "us per set": {k: v * 1e6 / n_sets for k, v in res.seconds.items()},
         "ratios": {k: ratio_interval(res.samples, k, ref) for k in thunks},
         "max difference": diff,
+        "timing": res,
     }
 
 
@@ -344,7 +349,9 @@ def estimate_measurements(
         stands for the quaternion); ``quaternion method``; ``ratio``, ``interval``: quaternion
         time over matrix time (median, (lo, hi)); ``accuracy``: ``{"matrix": rad,
         "quaternion": rad}``, the median error at the largest noise level; ``max difference``
-        (rad) between the methods over all noise levels; ``what``: what the time measures.
+        (rad) between the methods over all noise levels; ``what``: what the time measures;
+        ``timing``: the side-by-side samples of every solver and ``candidates``: the
+        representation to its solvers' names in ``timing``.
     """
     cost = cost or wahba_cost(seed=seed + 1)
     accuracy = accuracy or wahba_accuracy(seed=seed, scipy_oracle=False)
@@ -369,6 +376,11 @@ def estimate_measurements(
             "vectors each: profile matrix, then LAPACK SVD (matrix) or the quaternion method "
             "(Davenport: LAPACK eigh of K; QUEST: Newton on its quartic)"
         ),
+        "timing": cost.get("timing"),
+        "candidates": {
+            "matrix": ["SVD (Kabsch)"],
+            "quaternion": quats,
+        },
     }
 
 
@@ -383,7 +395,9 @@ def average_measurements(
         ``task``; ``time``: ``{"matrix": s, "quaternion": s}``; ``ratio``, ``interval``:
         quaternion time over matrix time; ``distance``: ``{method: rad}`` from the geodesic
         mean on the spread data set, and ``distance clustered`` on the clustered one (methods
-        of :data:`AVERAGE_METHODS`); ``sign invariance`` (rad); ``what``.
+        of :data:`AVERAGE_METHODS`); ``sign invariance`` (rad); ``max difference`` (rad)
+        between the two timed means; ``what``; ``timing`` (the side-by-side samples) and
+        ``candidates`` (representation to its candidate's name in ``timing``).
     """
     cost = cost or averaging_cost(seed=seed + 3)
     accuracy = accuracy or averaging_accuracy(seed=seed + 2)
@@ -402,4 +416,7 @@ def average_measurements(
             "rotations: 4x4 scatter matrix and LAPACK eigh (quaternion) against the sum of "
             "matrices and LAPACK SVD with determinant fix (matrix)"
         ),
+        "max difference": cost["max difference"],
+        "timing": cost.get("timing"),
+        "candidates": {"quaternion": q, "matrix": m},
     }

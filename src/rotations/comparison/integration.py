@@ -31,7 +31,7 @@ from .._kinematics import (
 from .._matrix import matrix_from_quaternion, quaternion_from_matrix
 from .._quaternion import quaternion_angle_distance, quaternion_from_axis_angle, quaternion_multiply
 from .._validation import as_float_array
-from .timing import single_threaded_blas, time_side_by_side
+from .timing import SideBySide, single_threaded_blas, time_side_by_side
 
 F64 = NDArray[np.float64]
 
@@ -322,10 +322,12 @@ def cost_accuracy(
     motion: ConingMotion | None = None,
     min_time: float = 1e-3,
     blocks_of: int = 5,
+    methods: tuple[str, ...] = ("exact", "euler", "midpoint", "rk4"),
 ) -> dict:
     """Time every scheme on both representations side by side, and measure its accuracy.
 
-    All eight kernels integrate the same ``n_steps`` coning rates (body frame) at step ``dt``;
+    All eight kernels (two per method of ``methods``) integrate the same ``n_steps`` coning
+    rates (body frame) at step ``dt``;
     :func:`~rotations.comparison.timing.time_side_by_side` interleaves their repeats. What is
     timed is the compiled loop alone (inputs prepared beforehand, validation excluded), i.e. the
     arithmetic and memory traffic of each representation's scheme, re-projection included.
@@ -343,6 +345,8 @@ def cost_accuracy(
         Target seconds per sample (short samples are less often interrupted by other load).
     blocks_of : int
         Number of blocks the repeats are split into for the interval.
+    methods : tuple of str
+        The schemes timed (default all four).
 
     Returns
     -------
@@ -353,14 +357,16 @@ def cost_accuracy(
         ``blocks_of`` consecutive blocks of repeats; ``"ratio_median"``: method to the median of
         the per-repeat ratios (sensitive to load, kept for transparency);
         ``"error"``: ``(rep, method)`` to the angle error (rad) against the closed form after
-        ``n_steps``; ``"n_steps"``, ``"dt"``, ``"repeats"``.
+        ``n_steps``; ``"n_steps"``, ``"dt"``, ``"repeats"``; ``"timing"``: the
+        :class:`~rotations.comparison.timing.SideBySide` itself (candidates named
+        ``"representation|method"``), whose interleaved per-repeat samples the verdict's
+        bootstrap rule reads.
     """
     motion = motion or ConingMotion()
     w = motion.mean_rates(dt, n_steps)
     q0 = motion.attitude(0.0)
     R0 = matrix_from_quaternion(q0)
     q_true = motion.attitude(dt * n_steps)
-    methods = ("exact", "euler", "midpoint", "rk4")
     thunks = {}
     error = {}
     for method in methods:
@@ -398,6 +404,7 @@ def cost_accuracy(
         "n_steps": n_steps,
         "dt": dt,
         "repeats": repeats,
+        "timing": res,
     }
 
 
@@ -497,6 +504,7 @@ def verdict_measurements(
     gyro_seconds: float = 600.0,
     cost: dict | None = None,
     gyro: dict | None = None,
+    min_time: float = 1e-3,
 ) -> dict:
     """Measurements for the verdict's "integrate angular velocity" row, as a plain dict.
 
@@ -510,6 +518,8 @@ def verdict_measurements(
         As :func:`cost_accuracy`.
     gyro_seconds : float
         Simulated seconds of :func:`gyro_drift`.
+    min_time : float
+        As :func:`cost_accuracy` (only the exact schemes are timed when measured here).
     cost, gyro : dict, optional
         Results of :func:`cost_accuracy` and :func:`gyro_drift` already computed (the chapter's),
         used instead of measuring again.
@@ -525,10 +535,25 @@ def verdict_measurements(
         ``"integration_drift_float32"``: ``{"quaternion": rad, "matrix": rad}``, the angle
         between the float32 and the float64 integration of the same ``gyro_seconds`` gyroscope
         trace at 1 kHz (the arithmetic drift of each representation in single precision);
-        ``"integration_steps"``, ``"integration_gyro_steps"``, ``"integration_repeats"``.
+        ``"integration_steps"``, ``"integration_gyro_steps"``, ``"integration_repeats"``;
+        ``"integration_timing"``: the exact schemes' interleaved samples as a
+        :class:`~rotations.comparison.timing.SideBySide` with candidates ``"quaternion"`` and
+        ``"matrix"`` (for :func:`rotations.comparison.verdict.timing_row`).
     """
-    ca = cost if cost is not None else cost_accuracy(n_steps=n_steps, dt=dt, repeats=repeats)
+    if cost is None:
+        cost = cost_accuracy(n_steps=n_steps, dt=dt, repeats=repeats, min_time=min_time,
+                             methods=("exact",))  # fmt: skip
+    ca = cost
     g = gyro if gyro is not None else gyro_drift(duration=gyro_seconds)
+    res = ca["timing"]
+    names = {r: f"{r}|exact" for r in ("quaternion", "matrix")}
+    timing = SideBySide(
+        n=res.n,
+        repeats=res.repeats,
+        seconds={r: res.seconds[k] for r, k in names.items()},
+        samples={r: list(res.samples[k]) for r, k in names.items()},
+        number={r: res.number[k] for r, k in names.items()},
+    )
     return {
         "integration_ns": {r: ca["ns_per_step"][(r, "exact")] for r in ("quaternion", "matrix")},
         "integration_ratio": ca["ratio"]["exact"],
@@ -540,4 +565,5 @@ def verdict_measurements(
         "integration_steps": ca["n_steps"],
         "integration_gyro_steps": g["n_steps"],
         "integration_repeats": ca["repeats"],
+        "integration_timing": timing,
     }

@@ -295,6 +295,7 @@ def _table() -> tuple[tuple[tuple[str, object], ...], ...]:
             "singular set": "none (q and -q: one rotation, two quaternions)",
             "singular": False,
             "cut": "none needed: every path of rotations lifts to a continuous path of q",
+            "jumps": False,
             "to quaternion": 0,
             "from quaternion": 0,
             "compose": "closed form: Hamilton product, "
@@ -307,6 +308,7 @@ def _table() -> tuple[tuple[tuple[str, object], ...], ...]:
             "singular set": "none",
             "singular": False,
             "cut": "none",
+            "jumps": False,
             "to quaternion": tot(shepperd),
             "from quaternion": tot(count_operations(sym_matrix())),
             "compose": f"closed form: matrix product, {tot(count_operations(A * B))} ops",
@@ -338,6 +340,11 @@ def _table() -> tuple[tuple[tuple[str, object], ...], ...]:
             False,
         ),
     }
+    # Whether the stored values must jump somewhere to stay bounded and single-valued (the
+    # canonical rotation vector at |r| = π, the MRP's shadow switch at |p| = 1, the wrap of the
+    # Euler angles at ±π); Gibbs and Cayley do not jump, they blow up at the half turn.
+    jumps = {"rotation vector": True, "Gibbs": False, "MRP": True, "Cayley": False,
+             "Euler ZYX": True}  # fmt: skip
     for name, (sing, is_sing, cut, comp, closed) in text.items():
         c = costs[name]
         if comp is None:
@@ -349,6 +356,7 @@ def _table() -> tuple[tuple[tuple[str, object], ...], ...]:
                 "singular set": sing,
                 "singular": is_sing,
                 "cut": cut,
+                "jumps": jumps[name],
                 "to quaternion": c["to quaternion"]["total"],
                 "from quaternion": c["from quaternion"]["total"],
                 "compose": comp,
@@ -377,7 +385,9 @@ def table() -> list[dict]:
         Keys ``representation``, ``numbers`` (stored per rotation), ``singular set`` (derived),
         ``singular`` (True if the singular set lies inside the parameters' usual range: the
         canonical rotation vector ``|r| <= π`` and MRP ``|p| <= 1`` avoid theirs),
-        ``cut`` (where the canonical parameters jump instead), ``to quaternion`` and
+        ``cut`` (where the canonical parameters jump instead), ``jumps`` (True if the stored
+        values must jump somewhere to stay bounded: such a representation is not global and
+        continuous even where it is not singular), ``to quaternion`` and
         ``from quaternion`` (operation counts), ``compose`` (text) and ``compose closed form``
         (bool).
     """

@@ -7,8 +7,15 @@ repeats, resampled in pairs) of the ratio of the two candidates' fast times, the
 of each one's samples (load only ever adds time, so a low quantile is what the candidate costs
 when undisturbed; :meth:`SideBySide.ratio_interval`). A representation wins only when the whole
 interval lies beyond the threshold (default :data:`THRESHOLD`); when the interval straddles the
-threshold, or lies below it, the row is a tie. All timings are of the compiled kernels of
-:mod:`.kernels`, written with the same care for every representation.
+threshold, or lies below it, the row is a tie. All timings are of compiled kernels written with
+the same care for every representation: those of :mod:`.kernels` (the comparison chapter's
+suite), of :mod:`._integration_kernels` (the "integrate angular velocity" row: the kinematics
+chapter's exact zeroth-order-hold integrators, :func:`.integration.verdict_measurements`) and of
+:mod:`rotations._estimation_kernels` (the "estimate from measurements" and "average" rows:
+:func:`.estimation.estimate_measurements` and :func:`.estimation.average_measurements`). Every
+timing row reads the interleaved per-repeat samples of its measurement, so one rule decides them
+all. The "store" row is decided by structure, from the parametrization table of
+:func:`.parametrizations.table`.
 
 Adding a row
 ------------
@@ -41,8 +48,10 @@ __all__ = [
     "Context",
     "Task",
     "VerdictRow",
+    "best_three",
     "build_verdict",
     "collect_measurements",
+    "continuous",
     "decide_interval",
     "timing_row",
     "winners",
@@ -113,6 +122,15 @@ class Config:
         Random rotations of the group sweep.
     storage_n : int
         Rotations in the storage arrays.
+    integration_steps : int
+        Steps of the integrator timing (:func:`.integration.cost_accuracy`, exact schemes).
+    gyro_seconds : float
+        Simulated seconds of the gyroscope run (:func:`.integration.gyro_drift`).
+    wahba_problems : int
+        Wahba problems per timed call (:func:`.estimation.wahba_cost`), and per noise level of
+        the accuracy measurement.
+    average_sets : int
+        Sets of rotations per timed call of the averaging (:func:`.estimation.averaging_cost`).
     """
 
     n_large: int = 10**6
@@ -123,6 +141,10 @@ class Config:
     interp_pairs: int = 200
     group_samples: int = 4000
     storage_n: int = 10**6
+    integration_steps: int = 2_000
+    gyro_seconds: float = 600.0
+    wahba_problems: int = 2000
+    average_sets: int = 500
 
 
 #: The comparison chapter's configuration.
@@ -135,6 +157,9 @@ LIGHT = Config(
     interp_pairs=100,
     group_samples=2000,
     storage_n=10**4,
+    gyro_seconds=60.0,
+    wahba_problems=1000,
+    average_sets=250,
 )
 
 
@@ -182,14 +207,17 @@ class Context:
         return self.cache[key]
 
     def compiled(self) -> dict[str, SideBySide]:
-        """The compiled timings of every job (:func:`~.timing.measure_compiled`), run once."""
-        from .timing import measure_compiled
+        """The compiled timings of the jobs the verdict reads (:func:`~.timing.measure_compiled`),
+        run once: every job of the comparison chapter's suite but its bare integration step,
+        since the verdict's integration row is the kinematics chapter's integrator comparison."""
+        from .timing import COMPILED_GROUPS, measure_compiled
 
         c = self.config
+        groups = tuple(g for g in COMPILED_GROUPS if g != "integration step")
         return self.once(
             "compiled",
             lambda: measure_compiled(
-                c.n_large, repeats=c.repeats, seed=self.seed, min_time=c.min_time,
+                c.n_large, groups, repeats=c.repeats, seed=self.seed, min_time=c.min_time,
                 renorm_every=c.renorm_every,
             ),
         )  # fmt: skip
@@ -285,39 +313,104 @@ def timing_row(
 # --- the rows ---------------------------------------------------------------------------------
 
 
+#: Names of :func:`.parametrizations.table` rows in the verdict's vocabulary.
+_TABLE_NAMES = {"rotation matrix": "matrix", "Euler ZYX": "Euler angles",
+                "Cayley (S = [g]x)": "Cayley"}  # fmt: skip
+
+
 def _measure_store(ctx: Context) -> dict:
     from .counts import decode_counts
+    from .parametrizations import table
     from .storage import storage_table
 
     store = storage_table(ctx.config.storage_n, seed=ctx.seed)
-    return {
-        "numbers": {r["representation"]: r["numbers"] for r in store},
-        "decode": decode_counts(),
-        "singular": {k: v is not None for k, v in SINGULAR_SETS.items()},
+    stored = {r["representation"]: r["numbers"] for r in store}
+    reps: dict[str, dict] = {}
+    for r in ctx.once("parametrizations", table):
+        name = _TABLE_NAMES.get(r["representation"], r["representation"])
+        reps[name] = {
+            "numbers": r["numbers"],
+            "singular": r["singular"],
+            "jumps": r["jumps"],
+            "singular set": r["singular set"],
+            "cut": r["cut"],
+            "compose closed form": r["compose closed form"],
+            "ops to and from a quaternion": r["to quaternion"] + r["from quaternion"],
+        }
+    # Axis-angle is not a parametrization of the table (its four numbers are constrained); its
+    # singular set is structural (SINGULAR_SETS).
+    reps["axis-angle"] = {
+        "numbers": stored["axis-angle"],
+        "singular": SINGULAR_SETS["axis-angle"] is not None,
+        "jumps": False,
+        "singular set": SINGULAR_SETS["axis-angle"],
+        "cut": "-",
+        "compose closed form": False,
+        "ops to and from a quaternion": None,
     }
+    for k, n in stored.items():  # the arrays hold as many numbers as the table says
+        if reps[k]["numbers"] != n:
+            raise ValueError(f"store: {k} stores {n} numbers per rotation, the table says "
+                             f"{reps[k]['numbers']}")  # fmt: skip
+    return {"reps": reps, "decode": decode_counts(), "stored": stored}
+
+
+def continuous(rep: Mapping) -> bool:
+    """Whether a representation is global and continuous: no singular set and no jump of its
+    stored values (a value that must jump to stay bounded, as the MRP's shadow switch or the
+    principal rotation vector, is not continuous; Stuelpnagel 1964: no three numbers are both)."""
+    return not rep["singular"] and not rep["jumps"]
+
+
+def best_three(reps: Mapping[str, Mapping]) -> str | None:
+    """The best three-number choice: no singular set in its range, then closed-form
+    composition, then fewest operations to and from a quaternion (None if none qualifies)."""
+    ok = [k for k, v in reps.items() if v["numbers"] == 3 and not v["singular"]]
+    if not ok:
+        return None
+    return min(ok, key=lambda k: (not reps[k]["compose closed form"],
+                                  reps[k]["ops to and from a quaternion"]))  # fmt: skip
 
 
 def _decide_store(m: Mapping, t: float) -> VerdictRow:
-    numbers, decode, singular = m["numbers"], m["decode"], m["singular"]
-    regular = [k for k in numbers if not singular[k]]
-    fewest = min(numbers[k] for k in regular)
-    best = [k for k in regular if numbers[k] == fewest]
+    reps, decode = m["reps"], m["decode"]
+    good = [k for k in reps if continuous(reps[k])]
+    fewest = min(reps[k]["numbers"] for k in good)
+    best = [k for k in good if reps[k]["numbers"] == fewest]
     winner = best[0] if len(best) == 1 else "tie: " + " / ".join(best)
     parts = [
-        f"{k}: {numbers[k]} numbers, decoding into a matrix {decode[k]['arithmetic']} "
-        f"operations and {decode[k]['trig']} trigonometric calls"
-        for k in sorted(regular, key=numbers.get)
-    ]
-    parts.append(
-        "singular sets in "
-        + ", ".join(f"{k} ({numbers[k]} numbers)" for k in numbers if singular[k])
-    )
+        f"{k}: {reps[k]['numbers']} numbers, no singular set and no jump"
+        + (f", decoding into a matrix {decode[k]['arithmetic']} operations and "
+           f"{decode[k]['trig']} trigonometric calls" if k in decode else "")
+        for k in sorted(good, key=lambda k: reps[k]["numbers"])
+    ]  # fmt: skip
+
+    def why(k: str) -> str:
+        v = reps[k]
+        return "singular at " + v["singular set"] if v["singular"] else "jumps at " + v["cut"]
+
+    three = [k for k in reps if reps[k]["numbers"] == 3]
+    parts.append("every three-number rival is singular or jumps: "
+                 + "; ".join(f"{k} ({why(k)})" for k in three))  # fmt: skip
+    b3 = best_three(reps)
+    if b3 is not None:
+        v = reps[b3]
+        parts.append(
+            f"best three-number choice {b3} (no singular set in its range, composition "
+            f"{'closed-form' if v['compose closed form'] else 'not closed-form'}, "
+            f"{v['ops to and from a quaternion']} operations to and from a quaternion)"
+        )
+    others = [k for k in reps if k not in good and k not in three]
+    if others:
+        parts.append("also singular: " + ", ".join(f"{k} ({reps[k]['numbers']} numbers)"
+                                                   for k in others))  # fmt: skip
     return VerdictRow(
         "store",
         winner,
         "; ".join(parts),
-        "fewest numbers among the representations with no singular set (decoding cost from "
-        "operation counts reported, not timed)",
+        "fewest numbers among the global, continuous representations (no singular set and no "
+        "jump of the stored values); best three-number choice: no singular set in its range, "
+        "then closed-form composition, then fewest operations to and from a quaternion",
     )
 
 
@@ -449,40 +542,113 @@ def _measure_interpolate(ctx: Context) -> dict:
             "excess": q["excess"]}  # fmt: skip
 
 
-def _decide_integrate(m: Mapping, t: float) -> VerdictRow:
-    res, err, every = m["result"], m["angle_error"], m["renorm_every"]
-    note = (
-        f"renormalised every {every} steps; after {m['steps']:,} float64 steps the angle errors "
-        f"were {_g(err['quaternion'])} (quaternion) and {_g(err['matrix'])} (matrix) rad"
-    )
-    row = timing_row(
-        "integrate angular velocity",
-        res,
-        {"quaternion": "quaternion", "matrix": "matrix"},
-        t,
-        "cheaper compiled step (increment formed from ω in both, renormalisation amortised), "
-        "unless its accumulated angle error is more than the threshold times the other's",
-        note,
-    )
-    if not row.winner.startswith("tie"):
-        other = "matrix" if row.winner == "quaternion" else "quaternion"
-        if err[row.winner] > t * err[other]:
-            return VerdictRow(row.task, "tie: quaternion / matrix", row.reason, row.rule)
+def _accuracy_guard(row: VerdictRow, error: Mapping[str, float], t: float) -> VerdictRow:
+    """A timing winner whose error exceeds ``t`` times the other's (and rounding) ties instead."""
+    if row.winner.startswith("tie"):
+        return row
+    other = next(k for k in error if k != row.winner)
+    if error[row.winner] > t * error[other] + 1e-15:
+        return VerdictRow(row.task, "tie: " + " / ".join(error), row.reason, row.rule)
     return row
 
 
+def _decide_integrate(m: Mapping, t: float) -> VerdictRow:
+    err, drift = m["integration_angle_error"], m["integration_drift_float32"]
+    q, mx = "quaternion", "matrix"
+    note = (
+        "exact zeroth-order-hold integrators of the kinematics chapter, "
+        f"{m['integration_steps']:,} coning steps: angle errors {_g(err[q])} (quaternion) and "
+        f"{_g(err[mx])} (matrix) rad in float64; float32 drift after "
+        f"{m['integration_gyro_steps']:,} gyroscope steps {_g(drift[q])} (quaternion) and "
+        f"{_g(drift[mx])} (matrix) rad"
+    )
+    row = timing_row(
+        "integrate angular velocity",
+        m["integration_timing"],
+        {"quaternion": "quaternion", "matrix": "matrix"},
+        t,
+        "cheaper compiled exact (zeroth-order-hold) integrator, re-projected every step, unless "
+        "its float64 angle error on coning motion is more than the threshold times the other's",
+        note,
+    )
+    return _accuracy_guard(row, {k: err[k] for k in ("quaternion", "matrix")}, t)
+
+
 def _measure_integrate(ctx: Context) -> dict:
-    from .drift import drift_experiment
+    from .integration import cost_accuracy, gyro_drift, verdict_measurements
 
     c = ctx.config
-    d = ctx.once("drift", lambda: drift_experiment(c.drift_steps, renorm_every=c.renorm_every,
-                                                   seed=ctx.seed))  # fmt: skip
-    return {
-        "result": ctx.compiled()["integration step"],
-        "angle_error": {k: d.angle_errors[(k, "float64", True)] for k in ("quaternion", "matrix")},
-        "renorm_every": d.renorm_every,
-        "steps": d.n_steps,
-    }
+    cost = ctx.once("integration cost", lambda: cost_accuracy(
+        n_steps=c.integration_steps, repeats=c.repeats, min_time=c.min_time,
+        methods=("exact",)))  # fmt: skip
+    gyro = ctx.once("gyro", lambda: gyro_drift(duration=c.gyro_seconds))
+    return verdict_measurements(cost=cost, gyro=gyro)
+
+
+def _decide_estimate(m: Mapping, t: float) -> VerdictRow:
+    res, cand = m["timing"], m["candidates"]
+    best_q = min(cand["quaternion"], key=res.fast)
+    best_m = min(cand["matrix"], key=res.fast)
+    acc = m["accuracy"]
+    note = (
+        f"{m['what']}; median errors at noise {m['sigma']:g}: {_g(acc['matrix'])} (matrix) and "
+        f"{_g(acc['quaternion'])} (quaternion) rad; the solvers' answers differ by at most "
+        f"{_g(m['max difference'])} rad"
+    )
+    row = timing_row(
+        "estimate from measurements",
+        res,
+        {"quaternion": best_q, "matrix": best_m},
+        t,
+        "cheapest compiled solver of Wahba's problem, each representation its fastest, unless "
+        "its median error is more than the threshold times the other's",
+        note,
+    )
+    return _accuracy_guard(row, {k: acc[k] for k in ("quaternion", "matrix")}, t)
+
+
+def _measure_estimate(ctx: Context) -> dict:
+    from .estimation import estimate_measurements, wahba_accuracy, wahba_cost
+
+    c = ctx.config
+    cost = wahba_cost(n_problems=c.wahba_problems, repeats=c.repeats, min_time=c.min_time,
+                      seed=ctx.seed + 1)  # fmt: skip
+    acc = wahba_accuracy(n_problems=c.wahba_problems // 10, seed=ctx.seed, scipy_oracle=False)
+    return estimate_measurements(cost, acc, seed=ctx.seed)
+
+
+def _decide_average(m: Mapping, t: float) -> VerdictRow:
+    res, cand, d = m["timing"], m["candidates"], m["distance"]
+    failing = {k: v for k, v in d.items() if k not in ("chordal (quaternion)",
+                                                        "projected matrix mean")}  # fmt: skip
+    note = (
+        f"{m['what']}; the two means differ by at most {_g(m['max difference'])} rad; on spread "
+        "data, distance from the geodesic mean "
+        + ", ".join(f"{k} {_g(v)} rad" for k, v in d.items() if k not in failing)
+        + "; the failing averages: "
+        + ", ".join(f"{k} {_g(v)} rad" for k, v in failing.items())
+    )
+    row = timing_row(
+        "average",
+        res,
+        {"quaternion": cand["quaternion"], "matrix": cand["matrix"]},
+        t,
+        "cheaper compiled chordal mean (quaternion eigenvector or projected matrix sum), unless "
+        "its distance from the geodesic mean is more than the threshold times the other's",
+        note,
+    )
+    err = {"quaternion": d["chordal (quaternion)"], "matrix": d["projected matrix mean"]}
+    return _accuracy_guard(row, err, t)
+
+
+def _measure_average(ctx: Context) -> dict:
+    from .estimation import average_measurements, averaging_accuracy, averaging_cost
+
+    c = ctx.config
+    cost = averaging_cost(n_sets=c.average_sets, repeats=c.repeats, min_time=c.min_time,
+                          seed=ctx.seed + 3)  # fmt: skip
+    acc = averaging_accuracy(seed=ctx.seed + 2)
+    return average_measurements(cost, acc, seed=ctx.seed)
 
 
 def _measure_person(ctx: Context) -> dict:
@@ -527,6 +693,8 @@ TASKS: tuple[Task, ...] = (
     Task("renormalise", _measure_renormalise, _decide_renormalise),
     Task("interpolate", _measure_interpolate, _decide_interpolate),
     Task("integrate angular velocity", _measure_integrate, _decide_integrate),
+    Task("estimate from measurements", _measure_estimate, _decide_estimate),
+    Task("average", _measure_average, _decide_average),
     Task("show to a person", _measure_person, _decide_person("show to a person")),
     Task("accept from a person", _measure_person, _decide_person("accept from a person")),
 )
