@@ -484,7 +484,7 @@ def test_new_rows_read_the_chapters_measurements():
         "integrate angular velocity", "estimate from measurements", "average")])  # fmt: skip
     integ = m["integrate angular velocity"]
     res = integ["integration_timing"]
-    assert set(res.samples) == {"quaternion", "matrix"} and res.repeats == SMALL.repeats
+    assert set(res.samples) == {"quaternion", "matrix"} and res.repeats == SMALL.stream_repeats
     assert res.n == SMALL.integration_steps == integ["integration_steps"]
     # The exact schemes of both representations follow the same coning attitude.
     err = integ["integration_angle_error"]
@@ -495,7 +495,7 @@ def test_new_rows_read_the_chapters_measurements():
     assert est["max difference"] < 1e-9 and avg["max difference"] < 1e-9
     rows = verdict.build_verdict(m, tasks=[t for t in verdict.TASKS if t.name in m])
     for r in rows:
-        assert f"{SMALL.repeats} interleaved repeats" in r.reason, r
+        assert f"{SMALL.stream_repeats} interleaved repeats" in r.reason, r
 
 
 def test_a_task_from_elsewhere_joins_the_table():

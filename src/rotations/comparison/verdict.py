@@ -131,6 +131,10 @@ class Config:
         the accuracy measurement.
     average_sets : int
         Sets of rotations per timed call of the averaging (:func:`.estimation.averaging_cost`).
+    stream_repeats : int
+        Interleaved repeats of the timings of those three rows (integration, estimation,
+        averaging): each of their samples lasts about ``min_time``, so many repeats cost little
+        (about a second for all three) and narrow the interval; the rule is the same.
     """
 
     n_large: int = 10**6
@@ -145,6 +149,7 @@ class Config:
     gyro_seconds: float = 600.0
     wahba_problems: int = 2000
     average_sets: int = 500
+    stream_repeats: int = 121
 
 
 #: The comparison chapter's configuration.
@@ -579,7 +584,7 @@ def _measure_integrate(ctx: Context) -> dict:
 
     c = ctx.config
     cost = ctx.once("integration cost", lambda: cost_accuracy(
-        n_steps=c.integration_steps, repeats=c.repeats, min_time=c.min_time,
+        n_steps=c.integration_steps, repeats=c.stream_repeats, min_time=c.min_time,
         methods=("exact",)))  # fmt: skip
     gyro = ctx.once("gyro", lambda: gyro_drift(duration=c.gyro_seconds))
     return verdict_measurements(cost=cost, gyro=gyro)
@@ -611,7 +616,7 @@ def _measure_estimate(ctx: Context) -> dict:
     from .estimation import estimate_measurements, wahba_accuracy, wahba_cost
 
     c = ctx.config
-    cost = wahba_cost(n_problems=c.wahba_problems, repeats=c.repeats, min_time=c.min_time,
+    cost = wahba_cost(n_problems=c.wahba_problems, repeats=c.stream_repeats, min_time=c.min_time,
                       seed=ctx.seed + 1)  # fmt: skip
     acc = wahba_accuracy(n_problems=c.wahba_problems // 10, seed=ctx.seed, scipy_oracle=False)
     return estimate_measurements(cost, acc, seed=ctx.seed)
@@ -645,7 +650,7 @@ def _measure_average(ctx: Context) -> dict:
     from .estimation import average_measurements, averaging_accuracy, averaging_cost
 
     c = ctx.config
-    cost = averaging_cost(n_sets=c.average_sets, repeats=c.repeats, min_time=c.min_time,
+    cost = averaging_cost(n_sets=c.average_sets, repeats=c.stream_repeats, min_time=c.min_time,
                           seed=ctx.seed + 3)  # fmt: skip
     acc = averaging_accuracy(seed=ctx.seed + 2)
     return average_measurements(cost, acc, seed=ctx.seed)
