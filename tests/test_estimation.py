@@ -338,6 +338,27 @@ def test_swing_is_the_shortest_arc_and_twist_angle_is_recovered():
     assert rt.quaternion_angle_distance(arc, swing).max() < 1e-7
 
 
+def test_half_twist_angle_is_plus_pi_for_either_sign_of_q():
+    # w = 0 with v·n ≠ 0: the twist is a half turn about n; its angle must be +π (the documented
+    # range (−π, π]) whichever sign q arrives with, and swing ⊗ twist must still give back q.
+    rng = np.random.default_rng(5)
+    n = rng.normal(size=(20, 3))
+    n /= np.linalg.norm(n, axis=1, keepdims=True)
+    perp = np.cross(n, rng.normal(size=(20, 3)))
+    perp /= np.linalg.norm(perp, axis=1, keepdims=True)
+    c = rng.uniform(0.2, 1.0, 20)[:, None]
+    v = c * n + np.sqrt(1 - c**2) * perp  # v·n = c > 0
+    for sign in (1.0, -1.0):
+        q = np.concatenate([np.zeros((20, 1)), sign * v], axis=1)
+        swing, twist = rt.swing_twist(q, n)
+        ang = 2 * np.arctan2(np.einsum("ni,ni->n", twist[:, 1:], n), twist[:, 0])
+        np.testing.assert_allclose(ang, np.pi, atol=1e-12)
+        np.testing.assert_allclose(rt.quaternion_multiply(swing, twist), q, atol=1e-12)
+        assert np.abs(np.einsum("ni,ni->n", swing[:, 1:], n)).max() < 1e-12
+    _, t = rt.swing_twist([-0.0, 0.0, 0.0, -1.0], [0.0, 0.0, 1.0])
+    assert 2 * np.arctan2(t[3], t[0]) == np.pi
+
+
 def test_swing_twist_singular_case_and_bad_input():
     q = rt.quaternion_from_axis_angle([0.0, 1.0, 1.0], np.pi)  # half turn ⟂ x
     swing, twist = rt.swing_twist(q, [2.0, 0.0, 0.0])

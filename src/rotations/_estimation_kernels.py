@@ -338,7 +338,8 @@ def shortest_arc(u, v):  # pragma: no cover - compiled
 def swing_twist(q, n):  # pragma: no cover - compiled
     """Swing and twist ``(k, 4)`` of unit ``q`` ``(k, 4)`` about unit axes ``n`` ``(k, 3)``.
 
-    ``twist = (w, (v·n) n) / |(w, (v·n) n)|`` with ``w >= 0``, ``swing = q ⊗ twist*``; when
+    ``twist = (w, (v·n) n) / |(w, (v·n) n)|`` with ``w >= 0`` (and ``v·n > 0`` when ``w = 0``, so
+    that the twist angle is in ``(−π, π]``), ``swing = q ⊗ twist*``; when
     ``w = v·n = 0`` (a half turn about an axis perpendicular to ``n``) the twist is the
     identity and the swing is ``q``.
     """
@@ -353,7 +354,8 @@ def swing_twist(q, n):  # pragma: no cover - compiled
         if r == 0.0:
             tw, tx, ty, tz = 1.0, 0.0, 0.0, 0.0
         else:
-            s = 1.0 / r if w >= 0.0 else -1.0 / r
+            # w > 0, or w = 0 with v·n > 0: the twist angle 2 atan2(t·n, t_w) lies in (−π, π]
+            s = 1.0 / r if (w > 0.0 or (w == 0.0 and d > 0.0)) else -1.0 / r
             tw, tx, ty, tz = w * s, d * nx * s, d * ny * s, d * nz * s
         twist[i, 0], twist[i, 1], twist[i, 2], twist[i, 3] = tw, tx, ty, tz
         # swing = q ⊗ conj(twist)

@@ -22,8 +22,10 @@ def swing_twist(q: ArrayLike, axis: ArrayLike) -> tuple[F64, F64]:
     """Split rotations into a twist about ``axis`` and a swing about an axis perpendicular to it.
 
     With ``q = (w, v)`` normalised and ``n`` the unit axis, the twist is the projection
-    ``(w, (v·n) n)`` normalised, with its sign chosen so that its scalar part is ``>= 0`` (a
-    twist angle in ``(−π, π]``), and the swing is ``q ⊗ twist*``. Then
+    ``(w, (v·n) n)`` normalised, with its sign chosen so that its scalar part is ``>= 0``, and
+    its vector part along ``+n`` when the scalar part is 0 (so the twist angle
+    ``2 atan2(twist_vec · n, twist_w)`` is in ``(−π, π]``: a half twist is ``+π``, never ``−π``),
+    and the swing is ``q ⊗ twist*``. Then
 
     * ``quaternion_multiply(swing, twist) == q`` (exactly the given sign of ``q``);
     * the twist's vector part is parallel to ``n``;
