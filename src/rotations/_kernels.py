@@ -257,36 +257,42 @@ def elementary(axis, angle):  # type: ignore[no-untyped-def]
 def multiply_rows(p, q, out):  # type: ignore[no-untyped-def]
     """Hamilton products ``p[i] q[i]``; ``bad`` is the first row with a non-finite entry.
 
-    ``x - x`` is 0 for finite ``x`` and NaN otherwise, and a non-finite factor always leaves
-    a non-finite entry in the product, so counting non-finite products checks the inputs
-    too; the count (rather than an early exit) keeps the loop vectorisable.
+    A non-finite factor always leaves a non-finite entry in the product, so checking the
+    products checks the inputs too. The check runs over each block of :data:`BLOCK` rows just
+    written, while they are still in cache: ``x * 0`` is 0 for finite ``x`` and NaN otherwise,
+    and summing those keeps both loops free of branches (a per-row test costs about a fifth
+    of the product's time).
     """
     n = out.shape[0]
-    nonfinite = 0
-    if p.shape[0] == n and q.shape[0] == n:
-        for i in range(n):
-            w, x, y, z = hamilton(
-                p[i, 0], p[i, 1], p[i, 2], p[i, 3], q[i, 0], q[i, 1], q[i, 2], q[i, 3]
-            )
-            out[i, 0] = w
-            out[i, 1] = x
-            out[i, 2] = y
-            out[i, 3] = z
-            nonfinite += (w - w) + (x - x) + (y - y) + (z - z) != 0.0
-    else:  # one of them is a single row, used for every i
-        sp = 1 if p.shape[0] > 1 else 0
-        sq = 1 if q.shape[0] > 1 else 0
-        for i in range(n):
-            a, b = i * sp, i * sq
-            w, x, y, z = hamilton(
-                p[a, 0], p[a, 1], p[a, 2], p[a, 3], q[b, 0], q[b, 1], q[b, 2], q[b, 3]
-            )
-            out[i, 0] = w
-            out[i, 1] = x
-            out[i, 2] = y
-            out[i, 3] = z
-            nonfinite += (w - w) + (x - x) + (y - y) + (z - z) != 0.0
-    if nonfinite:
+    sp = 1 if p.shape[0] > 1 else 0  # a single row of p (or q) is used for every i
+    sq = 1 if q.shape[0] > 1 else 0
+    nonfinite = 0.0
+    for start in range(0, n, BLOCK):
+        stop = min(n, start + BLOCK)
+        if sp == 1 and sq == 1:
+            for i in range(start, stop):
+                w, x, y, z = hamilton(
+                    p[i, 0], p[i, 1], p[i, 2], p[i, 3], q[i, 0], q[i, 1], q[i, 2], q[i, 3]
+                )
+                out[i, 0] = w
+                out[i, 1] = x
+                out[i, 2] = y
+                out[i, 3] = z
+        else:
+            for i in range(start, stop):
+                a, b = i * sp, i * sq
+                w, x, y, z = hamilton(
+                    p[a, 0], p[a, 1], p[a, 2], p[a, 3], q[b, 0], q[b, 1], q[b, 2], q[b, 3]
+                )
+                out[i, 0] = w
+                out[i, 1] = x
+                out[i, 2] = y
+                out[i, 3] = z
+        acc = 0.0
+        for i in range(start, stop):
+            acc += out[i, 0] * 0.0 + out[i, 1] * 0.0 + out[i, 2] * 0.0 + out[i, 3] * 0.0
+        nonfinite += acc
+    if nonfinite != 0.0:
         for i in range(n):
             if (out[i, 0] - out[i, 0]) + (out[i, 1] - out[i, 1]) + (out[i, 2] - out[i, 2]) + (
                 out[i, 3] - out[i, 3]
