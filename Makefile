@@ -56,7 +56,8 @@ test: setup system-test
 	@tools/stage.sh "package tests: pytest tests" $(PY) -m pytest -q tests -m "not notebooks and not browser"
 	@tools/stage.sh "notebooks: every chapter from a fresh kernel" $(PY) -m pytest -q tests -m notebooks
 	@tools/stage.sh "strict book build: -W -n --keep-going" $(MAKE) --no-print-directory html
-	@tools/stage.sh "browser: every page in headless chromium" $(PY) -m pytest -q tests -m browser
+	@# Two browsers at once (pytest-xdist, from the lock): the stage waits on pages more than it computes.
+	@tools/stage.sh "browser: every page in headless chromium" $(PY) -m pytest -q tests -m browser -n $(JOBS)
 	@$(PY) tools/report.py page-weights
 	@echo "make test: all stages passed"
 
