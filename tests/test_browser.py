@@ -52,7 +52,8 @@ def _pages() -> list[str]:
 PAGES = _pages()
 SCREENSHOTS = SITE.parent / "screenshots"
 BUDGET = 3 * 2**20
-WEIGHTS: dict[str, tuple[int, int, float]] = {}
+#: Each page's transfer and load time, one record per page (see tools/report.py page-weights).
+WEIGHTS_DIR = SITE.parent / "page_weights"
 AXE = ROOT / "tests" / "vendor" / "axe.min.js"
 AXE_TAGS = ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa"]
 
@@ -224,12 +225,15 @@ def test_page(name, server, browser):
 
     # Weight: the page and everything it loaded (shared theme, MathJax and viewer included).
     page.wait_for_load_state("networkidle")
-    WEIGHTS[name] = (
-        sum(watch.bytes.values()),
-        sum(b for url, b in watch.bytes.items() if "/_static/" not in url),
-        load_ms,
-    )
+    total = sum(watch.bytes.values())
+    own = sum(b for url, b in watch.bytes.items() if "/_static/" not in url)
+    # One record per page, so that browsers running in parallel (pytest-xdist) each add theirs;
+    # tools/report.py page-weights gathers them into _build/page_weights.txt.
+    WEIGHTS_DIR.mkdir(parents=True, exist_ok=True)
+    (WEIGHTS_DIR / f"{_slug(name)}.tsv").write_text(f"{name}\t{total}\t{own}\t{load_ms}\n")
     context.close()
+    if total > BUDGET:
+        problems.append(f"{total / 2**20:.2f} MB in all, over the {BUDGET / 2**20:.0f} MB budget")
     assert not problems, f"{name}:\n  " + "\n  ".join(problems)
 
 
@@ -259,23 +263,6 @@ def test_page_at_phone_width(name, server, browser):
         f"{name}: regions that scroll sideways but cannot be reached by keyboard:\n  "
         + "\n  ".join(unreachable)
     )
-
-
-def test_page_weights_within_budget():
-    """Every page's total transfer (HTML, images, frames, scene data, shared assets) <= 3 MB.
-
-    ``_build/page_weights.txt`` also gives each page's load-event time over loopback (one load
-    on a shared machine: a rough figure, for comparing pages with each other).
-    """
-    assert WEIGHTS, "no page weights recorded (did test_page run?)"
-    lines = [f"{'page':50s} {'total KB':>10s} {'own KB':>10s} {'load ms':>9s}"]
-    for name, (total, own, load_ms) in sorted(WEIGHTS.items(), key=lambda kv: -kv[1][0]):
-        lines.append(f"{name:50s} {total / 1024:10.0f} {own / 1024:10.0f} {load_ms:9.0f}")
-    report = "\n".join(lines)
-    (SITE.parent / "page_weights.txt").write_text(report + "\n")
-    print(report)
-    heavy = {n: t for n, (t, _, _) in WEIGHTS.items() if t > BUDGET}
-    assert not heavy, f"pages over {BUDGET / 2**20:.0f} MB: {heavy}"
 
 
 def test_playground_matches_rotations(server, browser):

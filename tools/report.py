@@ -25,13 +25,30 @@ def exec_times() -> None:
 
 
 def page_weights() -> None:
-    """The browser test's per-page transfer and load-event times (``_build/page_weights.txt``)."""
-    path = ROOT / "_build" / "page_weights.txt"
-    if not path.exists():
+    """Gather the browser test's per-page records into ``_build/page_weights.txt`` and print it.
+
+    Each record (``_build/page_weights/<page>.tsv``) holds the page, its total transfer (HTML,
+    images, frames, scene data and the shared assets it loaded), its own part (outside
+    ``_static``) and its load-event time over loopback (one load on a shared machine: a rough
+    figure, for comparing pages with each other).
+    """
+    records = sorted((ROOT / "_build" / "page_weights").glob("*.tsv"))
+    if not records:
         print("no page weights recorded (the browser test writes them)")
         return
-    print("Page weights and load-event times over loopback (written by the browser test):")
-    print(path.read_text(), end="")
+    rows = []
+    for path in records:
+        name, total, own, load_ms = path.read_text().split("\t")
+        if not (ROOT / "_build" / "html" / name).exists():  # a page since removed
+            continue
+        rows.append((name, int(total), int(own), float(load_ms)))
+    lines = [f"{'page':50s} {'total KB':>10s} {'own KB':>10s} {'load ms':>9s}"]
+    for name, total, own, load_ms in sorted(rows, key=lambda r: -r[1]):
+        lines.append(f"{name:50s} {total / 1024:10.0f} {own / 1024:10.0f} {load_ms:9.0f}")
+    report = "\n".join(lines) + "\n"
+    (ROOT / "_build" / "page_weights.txt").write_text(report)
+    print("Page weights and load-event times over loopback (measured by the browser test):")
+    print(report, end="")
 
 
 if __name__ == "__main__":
