@@ -258,41 +258,47 @@ def multiply_rows(p, q, out):  # type: ignore[no-untyped-def]
     """Hamilton products ``p[i] q[i]``; ``bad`` is the first row with a non-finite entry.
 
     A non-finite factor always leaves a non-finite entry in the product, so checking the
-    products checks the inputs too. The check runs over each block of :data:`BLOCK` rows just
-    written, while they are still in cache: ``x * 0`` is 0 for finite ``x`` and NaN otherwise,
-    and summing those keeps both loops free of branches (a per-row test costs about a fifth
-    of the product's time).
+    products checks the inputs too. Two choices keep the loop as fast as numpy-quaternion's C
+    loop (measured in ``make bench``):
+
+    - the rows are read through flat views with the stride 4 written in, which lets the
+      compiler schedule the eight loads of a row together (two-dimensional indexing costs
+      about a tenth of the time here);
+    - the check is one boolean ``and`` per row of ``(w - w) + ... == 0`` (false exactly when an
+      entry is NaN or inf). A floating-point running sum would serialise the loop on the
+      adder's latency (about a fifth of the time; the sum may not be reordered without
+      fast-math), and a branch per row costs as much.
     """
     n = out.shape[0]
-    sp = 1 if p.shape[0] > 1 else 0  # a single row of p (or q) is used for every i
-    sq = 1 if q.shape[0] > 1 else 0
-    nonfinite = 0.0
-    for start in range(0, n, BLOCK):
-        stop = min(n, start + BLOCK)
-        if sp == 1 and sq == 1:
-            for i in range(start, stop):
-                w, x, y, z = hamilton(
-                    p[i, 0], p[i, 1], p[i, 2], p[i, 3], q[i, 0], q[i, 1], q[i, 2], q[i, 3]
-                )
-                out[i, 0] = w
-                out[i, 1] = x
-                out[i, 2] = y
-                out[i, 3] = z
-        else:
-            for i in range(start, stop):
-                a, b = i * sp, i * sq
-                w, x, y, z = hamilton(
-                    p[a, 0], p[a, 1], p[a, 2], p[a, 3], q[b, 0], q[b, 1], q[b, 2], q[b, 3]
-                )
-                out[i, 0] = w
-                out[i, 1] = x
-                out[i, 2] = y
-                out[i, 3] = z
-        acc = 0.0
-        for i in range(start, stop):
-            acc += out[i, 0] * 0.0 + out[i, 1] * 0.0 + out[i, 2] * 0.0 + out[i, 3] * 0.0
-        nonfinite += acc
-    if nonfinite != 0.0:
+    pf = p.reshape(p.shape[0] * 4)
+    qf = q.reshape(q.shape[0] * 4)
+    of = out.reshape(n * 4)
+    finite = True
+    if p.shape[0] == n and q.shape[0] == n:
+        for i in range(n):  # the constant stride 4 is what lets the loads be scheduled together
+            a = 4 * i
+            w, x, y, z = hamilton(
+                pf[a], pf[a + 1], pf[a + 2], pf[a + 3], qf[a], qf[a + 1], qf[a + 2], qf[a + 3]
+            )
+            of[a] = w
+            of[a + 1] = x
+            of[a + 2] = y
+            of[a + 3] = z
+            finite = finite & (((w - w) + (x - x)) + ((y - y) + (z - z)) == 0.0)
+    else:
+        sp = 4 if p.shape[0] > 1 else 0  # a single row of p (or q) is used for every i
+        sq = 4 if q.shape[0] > 1 else 0
+        for i in range(n):
+            a, b, c = i * sp, i * sq, i * 4
+            w, x, y, z = hamilton(
+                pf[a], pf[a + 1], pf[a + 2], pf[a + 3], qf[b], qf[b + 1], qf[b + 2], qf[b + 3]
+            )
+            of[c] = w
+            of[c + 1] = x
+            of[c + 2] = y
+            of[c + 3] = z
+            finite = finite & (((w - w) + (x - x)) + ((y - y) + (z - z)) == 0.0)
+    if not finite:
         for i in range(n):
             if (out[i, 0] - out[i, 0]) + (out[i, 1] - out[i, 1]) + (out[i, 2] - out[i, 2]) + (
                 out[i, 3] - out[i, 3]
