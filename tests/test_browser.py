@@ -51,11 +51,15 @@ def _pages() -> list[str]:
 
 PAGES = _pages()
 SCREENSHOTS = SITE.parent / "screenshots"
+# Full-page screenshots to look at (desktop, phone, dark) cost more than the checks on a long page
+# with live scenes; they are kept only on request: ROTBOOK_SCREENSHOTS=1.
+KEEP_SCREENSHOTS = bool(os.environ.get("ROTBOOK_SCREENSHOTS"))
 BUDGET = 3 * 2**20
 #: Each page's transfer and load time, one record per page (see tools/report.py page-weights).
 WEIGHTS_DIR = SITE.parent / "page_weights"
 AXE = ROOT / "tests" / "vendor" / "axe.min.js"
 AXE_TAGS = ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa"]
+AXE_COLOUR_RULES = ["color-contrast", "link-in-text-block"]
 
 
 def _scene_pages() -> list[str]:
@@ -161,8 +165,7 @@ def test_page(name, server, browser):
     except Exception:  # a page that redirects (index.html) has moved on already
         load_ms = -1.0
     page.wait_for_load_state("networkidle")
-    SCREENSHOTS.mkdir(parents=True, exist_ok=True)
-    page.screenshot(path=str(SCREENSHOTS / f"{_slug(name)}-desktop.png"), full_page=True)
+    _keep_screenshot(page, name, "desktop")
     problems = watch.problems
 
     # Every formula typeset by MathJax (served by the site itself).
@@ -251,8 +254,7 @@ def test_page_at_phone_width(name, server, browser):
     clipped = page.evaluate(CLIPPED_JS)
     unreachable = page.evaluate(UNREACHABLE_SCROLL_JS)
     small = page.evaluate(SMALL_FIGURE_TEXT_JS)
-    SCREENSHOTS.mkdir(parents=True, exist_ok=True)
-    page.screenshot(path=str(SCREENSHOTS / f"{_slug(name)}-phone.png"), full_page=True)
+    _keep_screenshot(page, name, "phone")
     context.close()
     assert overflow <= 1, f"{name} is {overflow} px wider than a 390 px phone screen"
     assert not clipped, f"{name}: cut off at 390 px:\n  " + "\n  ".join(clipped)
@@ -434,14 +436,35 @@ def _typeset(page) -> None:
     page.wait_for_function("document.documentElement.dataset.rotFiguresFitted === '1'")
 
 
-def _axe(page) -> list[dict]:
+def _keep_screenshot(page, name: str, kind: str) -> None:
+    if KEEP_SCREENSHOTS:
+        SCREENSHOTS.mkdir(parents=True, exist_ok=True)
+        page.screenshot(path=str(SCREENSHOTS / f"{_slug(name)}-{kind}.png"), full_page=True)
+
+
+def _axe(page, rules: list[str] | None = None) -> list[dict]:
+    """Violations of the WCAG 2.1 A/AA rules, or of just ``rules`` when given."""
     page.add_script_tag(path=str(AXE))
+    only = {"type": "rule", "values": rules} if rules else {"type": "tag", "values": AXE_TAGS}
     result = page.evaluate(
-        "tags => axe.run(document,"
-        " {runOnly: {type: 'tag', values: tags}, resultTypes: ['violations']})",
-        AXE_TAGS,
+        "only => axe.run(document, {runOnly: only, resultTypes: ['violations']})", only
     )
     return result["violations"]
+
+
+def test_colour_rules_are_axe_rules_of_the_tags(server, browser):
+    """The dark-theme run checks rules that exist and belong to the tags the light run checks."""
+    context = browser.new_context()
+    page = context.new_page()
+    page.goto(server + "index.html", wait_until="load")
+    page.add_script_tag(path=str(AXE))
+    tags = page.evaluate(
+        "names => names.map(n => (axe.getRules().find(r => r.ruleId === n) || {tags: []}).tags)",
+        AXE_COLOUR_RULES,
+    )
+    context.close()
+    for rule, its in zip(AXE_COLOUR_RULES, tags, strict=True):
+        assert set(its) & set(AXE_TAGS), f"axe has no rule {rule!r} under {AXE_TAGS}: {its}"
 
 
 def test_axe_is_vendored():
@@ -466,9 +489,10 @@ def test_axe_wcag21_aa(name, theme, server, browser):
         ".forEach(e => RotViewer.mount(e))"
     )
     if theme == "dark":
-        SCREENSHOTS.mkdir(parents=True, exist_ok=True)
-        page.screenshot(path=str(SCREENSHOTS / f"{_slug(name)}-dark.png"), full_page=True)
-    violations = _axe(page)
+        _keep_screenshot(page, name, "dark")
+    # The two themes share one DOM and differ only in colour: every rule runs in the light
+    # theme, the colour rules in both.
+    violations = _axe(page, None if theme == "light" else AXE_COLOUR_RULES)
     context.close()
     bad = [
         f"{v['impact']} {v['id']}: {v['help']} ({len(v['nodes'])}x, e.g. "
