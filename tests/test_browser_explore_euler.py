@@ -51,7 +51,7 @@ READ = """root => {
 MODELS = """root => {
   const v = root.querySelector(".rot-scene").rotViewer;
   const out = {};
-  for (const m of v.meshes) out[m.name] = Array.from(m.model);
+  for (const m of v.meshes) out[m.name] = {model: Array.from(m.model), color: m.color.slice(0, 3)};
   return out;
 }"""
 
@@ -94,6 +94,10 @@ def test_explorer_matches_rotations(server, browser):  # noqa: F811
     _live(page, root)
     cases = json.loads(root.get_attribute("data-cases"))
     assert len(cases) >= 20
+    options = root.locator("select[name=sequence] option").evaluate_all(
+        "os => os.map(o => o.value)"
+    )
+    assert tuple(options) == ee.SEQUENCES
     assert {c["sequence"] for c in cases} == set(ee.SEQUENCES)
     tol = ee.AGREEMENT_TOL
     states = set()
@@ -124,8 +128,14 @@ def test_explorer_matches_rotations(server, browser):  # noqa: F811
         poses = ee.part_poses(np.radians(case["degrees"]), case["sequence"])
         rig = np.array([matrix_from_quaternion(poses[name]) for name in sorted(poses)])
         for name, pose in poses.items():
-            model = np.array(models[name]).reshape(4, 4).T[:3, :3]
+            model = np.array(models[name]["model"]).reshape(4, 4).T[:3, :3]
             assert np.abs(model - matrix_from_quaternion(pose)).max() < 1e-6, (where, name)
+        # Each ring, and its axis line, in the colour of the axis it turns about.
+        for ring, axis in zip(ee.RINGS, ee.ring_axes(case["sequence"])[0], strict=True):
+            hexa = ee.AXIS_COLORS[axis]
+            rgb = [int(hexa[i : i + 2], 16) / 255 for i in (1, 3, 5)]
+            for name in (ring, f"{ring}:axis"):
+                assert np.allclose(models[name]["color"], rgb, atol=1e-6), (where, name)
         # Where the rig's parts move (a ring turned by +180° or -180° is the same picture),
         # the picture changes.
         if previous is not None and np.abs(rig - previous).max() > 1e-6:
