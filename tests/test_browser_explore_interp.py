@@ -142,6 +142,11 @@ def test_explorer_matches_rotations(server, browser):
             _close(shown["speed"][m], case["speed"][m], f"{m} angular speed at {where}")
             _close(shown["ratio"][m], case["ratio"][m], f"{m} path ratio at {where}")
             _close(shown["length"][m], case["length"][m], f"{m} path length at {where}")
+    # Ends half a turn apart: at t = 1/2 matrix lerp has no nearest rotation, and says so.
+    half = {"start": [0, 0, 0], "end": [180, 0, 0], "t": 0.5, "long": False}
+    page.evaluate(SET_JS, [root.element_handle(), half])
+    assert root.locator('.rot-xi-q[data-method="matrix"]').inner_text() == "undefined"
+    assert root.locator('.rot-xi-q[data-method="slerp"]').inner_text() != "undefined"
     context.close()
     assert not watch.problems, watch.problems
 

@@ -25,6 +25,8 @@ from __future__ import annotations
 
 import html
 import json
+import os
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -52,6 +54,7 @@ from ..scenes import Scene
 from ..splines import slerp_no_flip
 
 F64 = NDArray[np.float64]
+_SCRIPT = Path(__file__).resolve().parents[3] / "book" / "_static" / "rotexplore_interp.js"
 
 METHODS = ("slerp", "nlerp", "euler", "matrix")
 LABELS = {
@@ -516,8 +519,15 @@ class InterpolationExplorer:
             '<th scope="col">q(t) = (w, x, y, z)</th>'
             '<th scope="col">speed (rad per unit t)</th>'
             '<th scope="col">path ÷ angle</th></tr></thead>'
-            f"<tbody>{rows}</tbody></table></div></div></div></div>"
+            f"<tbody>{rows}</tbody></table></div></div></div></div>" + self._inline_script()
         )
+
+    @staticmethod
+    def _inline_script() -> str:
+        """The page's script, inlined outside the book build (JupyterLab), as the viewer is."""
+        if os.environ.get("ROTBOOK_BUILD") == "1" or not _SCRIPT.exists():
+            return ""
+        return f"<script>{_SCRIPT.read_text()}</script>"
 
     def _repr_html_(self) -> str:
         return self.to_html()
