@@ -118,6 +118,8 @@
   class Viewer {
     constructor(root, data) {
       this.root = root;
+      // Set before any rot-scene-ready event, so listeners can reach the viewer.
+      root.rotViewer = this;
       this.data = data;
       this.canvas = root.querySelector("canvas");
       const gl = this.canvas.getContext("webgl2", { antialias: true, preserveDrawingBuffer: true });
