@@ -143,7 +143,10 @@ def test_angular_velocity_of_steady_turn() -> None:
         (lambda: spl.piecewise_slerp(np.ones((3, 4)), np.nan), "finite"),
         (lambda: rt.quaternion_exp([[1.0, 2.0]]), "shape"),
         (lambda: rt.quaternion_log([np.inf, 0, 0, 0]), "finite"),
-        (lambda: spl.angular_velocity(np.ones((3, 4)), 0.0), "positive"),
+        (
+            lambda: spl.angular_velocity(np.ones((3, 4)), 0.0),
+            "dt: time step must be positive, got 0.0",
+        ),
         (lambda: spl.angular_velocity(np.ones((1, 4))), "n >= 2"),
         (lambda: spl.make_continuous([1.0, 0, 0, 0]), "shape"),
     ],
@@ -332,7 +335,10 @@ def test_de_casteljau_on_a_great_circle_is_slerp() -> None:
         (lambda: spl.cumulative_bspline(np.zeros((3, 4)), 1.0), "non-zero"),
         (lambda: spl.bezier_spline(np.ones((1, 4)), 0.0), "n >= 2"),
         (lambda: spl.timed_squad_spline(np.ones((3, 4, 1)), 0.0), "shape"),
-        (lambda: spl.de_casteljau(np.ones((1, 4)), 0.5), "N >= 2"),
+        (
+            lambda: spl.de_casteljau(np.ones((1, 4)), 0.5),
+            r"control must have shape \(\.\.\., n, 4\) with n >= 2, got shape \(1, 4\)",
+        ),
         (lambda: spl.velocity_jumps(spl.squad_spline, _walk(), eps=0.5), "eps"),
         (lambda: spl.velocity_jumps(spl.squad_spline, _walk(2)), "n >= 3"),
         (lambda: spl.angular_acceleration(np.ones((2, 4)), 0.1), "n >= 3"),

@@ -28,6 +28,16 @@ a plotting library.
 
 from ._alignment import align_vectors, quaternion_from_two_vectors
 from ._averaging import geodesic_mean_quaternion, mean_quaternion
+from ._axis_angle import (
+    axis_angle_from_matrix,
+    axis_angle_from_quaternion,
+    matrix_from_axis_angle,
+    matrix_from_rotation_vector,
+    quaternion_from_axis_angle,
+    quaternion_from_rotation_vector,
+    rotation_vector_from_matrix,
+    rotation_vector_from_quaternion,
+)
 from ._cayley import CAYLEY_TRACE_TOL, SKEW_RTOL, cayley_from_matrix, matrix_from_cayley
 from ._euler import (
     LOCK_TOL,
@@ -46,33 +56,25 @@ from ._kinematics import (
 )
 from ._matrix import (
     ROTATION_ATOL,
-    axis_angle_from_matrix,
     elementary_matrix,
     identity_matrix,
     is_rotation_matrix,
-    matrix_from_axis_angle,
     matrix_from_quaternion,
-    matrix_from_rotation_vector,
     nearest_rotation_matrix,
     quaternion_from_matrix,
-    rotation_vector_from_matrix,
 )
 from ._mrp import mrp_from_quaternion, mrp_shadow, quaternion_from_mrp
 from ._quaternion import (
-    axis_angle_from_quaternion,
     compose_quaternions,
     identity_quaternion,
     quaternion_angle_distance,
     quaternion_canonical,
     quaternion_conjugate,
-    quaternion_from_axis_angle,
-    quaternion_from_rotation_vector,
     quaternion_inverse,
     quaternion_multiply,
     quaternion_norm,
     quaternion_normalize,
     rotate_vectors,
-    rotation_vector_from_quaternion,
 )
 from ._quaternion_exp import quaternion_exp, quaternion_log, quaternion_power
 from ._random import random_quaternion, random_rotation_matrix

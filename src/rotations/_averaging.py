@@ -11,13 +11,8 @@ from numpy.typing import ArrayLike, NDArray
 
 from . import _kernels as K
 from ._alignment import UNIQUE_RTOL
-from ._quaternion import (
-    quaternion_canonical,
-    quaternion_conjugate,
-    quaternion_from_rotation_vector,
-    quaternion_multiply,
-    rotation_vector_from_quaternion,
-)
+from ._axis_angle import quaternion_from_rotation_vector, rotation_vector_from_quaternion
+from ._quaternion import quaternion_canonical, quaternion_conjugate, quaternion_multiply
 from ._validation import as_float_array
 
 F64 = NDArray[np.float64]

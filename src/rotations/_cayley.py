@@ -15,8 +15,8 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import _kernels as K
-from ._matrix import ROTATION_ATOL, _check_rotation_block
-from ._validation import as_float_array, blocks
+from ._matrix import ROTATION_ATOL
+from ._validation import as_float_array, blocks, check_rotation_block
 
 F64 = NDArray[np.float64]
 
@@ -131,7 +131,7 @@ def cayley_from_matrix(R: ArrayLike, *, validate: bool = True, atol: float = ROT
     flat = Ra.reshape(-1, 3, 3)
     if validate:
         for sl in blocks(flat.shape[0]):
-            _check_rotation_block(flat[sl], sl.start, atol, "R")
+            check_rotation_block(flat[sl], sl.start, atol, "R")
     d = 1.0 + flat[:, 0, 0] + flat[:, 1, 1] + flat[:, 2, 2]
     bad = d <= CAYLEY_TRACE_TOL
     if bad.any():

@@ -16,9 +16,18 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import _kernels as K
-from ._matrix import ROTATION_ATOL, _mat, _shepperd
-from ._quaternion import _explain_quaternion, _quat, _rows
-from ._validation import GimbalLockWarning, as_float_array, check_finite, is_vector, parse_seq
+from ._matrix import ROTATION_ATOL, shepperd_rows
+from ._validation import (
+    GimbalLockWarning,
+    as_rows,
+    check_finite,
+    euler_arg,
+    explain_quaternion,
+    is_vector,
+    matrix_arg,
+    parse_seq,
+    quaternion_arg,
+)
 
 F64 = NDArray[np.float64]
 
@@ -37,10 +46,6 @@ __all__ = [
 
 def _levi(i: int, j: int, k: int) -> int:
     return (i - j) * (j - k) * (k - i) // 2
-
-
-def _angles(a: ArrayLike, finite: bool = True) -> F64:
-    return as_float_array(a, "angles", (3,), "Euler angle triple", finite)
 
 
 #: Per sequence: the kernel arguments of both directions (parsed once per sequence).
@@ -104,8 +109,8 @@ def quaternion_from_euler(angles: ArrayLike, seq: str) -> F64:
         out = np.empty(4)
         if K.quaternion_from_euler_one(angles, *to_q, out) < 0:
             return out
-    a = _angles(angles, finite=False)
-    flat = _rows(a, 1)
+    a = euler_arg(angles, finite=False)
+    flat = as_rows(a, 1)
     out, bad = K.quaternion_from_euler_rows(flat, *to_q, np.empty((flat.shape[0], 4)))
     if bad >= 0:
         check_finite(a, "angles", "Euler angle triple")
@@ -131,8 +136,8 @@ def matrix_from_euler(angles: ArrayLike, seq: str) -> F64:
     R : ndarray, shape (..., 3, 3)
     """
     to_q, _ = _plan(seq)
-    a = _angles(angles, finite=False)
-    flat = _rows(a, 1)
+    a = euler_arg(angles, finite=False)
+    flat = as_rows(a, 1)
     q, bad = K.quaternion_from_euler_rows(flat, *to_q, np.empty((flat.shape[0], 4)))
     if bad >= 0:
         check_finite(a, "angles", "Euler angle triple")
@@ -184,13 +189,13 @@ def euler_from_quaternion(q: ArrayLike, seq: str, *, lock_tol: float = LOCK_TOL)
         Once per call if any rotation is at or near gimbal lock.
     """
     _, from_q = _plan(seq)
-    qa = _quat(q, finite=False)
-    flat = _rows(qa, 1)
+    qa = quaternion_arg(q, finite=False)
+    flat = as_rows(qa, 1)
     out, nlock, bad = K.euler_from_quaternion_rows(
         flat, *from_q, float(lock_tol), np.empty((flat.shape[0], 3))
     )
     if bad >= 0:
-        _explain_quaternion(flat, "q", bad, given=qa)
+        explain_quaternion(flat, "q", bad, given=qa)
     _warn_lock(nlock, out.shape[0], lock_tol)
     return out.reshape((*qa.shape[:-1], 3))
 
@@ -231,8 +236,8 @@ def euler_from_matrix(
         Once per call if any rotation is at or near gimbal lock.
     """
     _, from_q = _plan(seq)
-    Ra = _mat(R, finite=False)
-    q = _shepperd(_rows(Ra, 2), validate, atol, "R")
+    Ra = matrix_arg(R, finite=False)
+    q = shepperd_rows(as_rows(Ra, 2), validate, atol, "R")
     out, nlock, _ = K.euler_from_quaternion_rows(
         q, *from_q, float(lock_tol), np.empty((q.shape[0], 3))
     )

@@ -12,10 +12,17 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import _kernels as K
-from ._euler import _angles, matrix_from_euler
-from ._matrix import _mat
-from ._quaternion import _explain_quaternion, _pair, _quat, _scalar
-from ._validation import broadcast_flat, check_finite
+from ._euler import matrix_from_euler
+from ._validation import (
+    broadcast_flat,
+    check_finite,
+    euler_arg,
+    explain_quaternion,
+    matrix_arg,
+    pair_rows,
+    quaternion_arg,
+    scalar_arg,
+)
 
 F64 = NDArray[np.float64]
 
@@ -23,22 +30,22 @@ __all__ = ["euler_lerp", "matrix_lerp", "nlerp", "slerp"]
 
 
 def _t(t: ArrayLike, finite: bool = True) -> F64:
-    return _scalar(t, "t", "interpolation parameter", finite)
+    return scalar_arg(t, "t", "interpolation parameter", finite)
 
 
 def _ends(q0: ArrayLike, q1: ArrayLike, t: ArrayLike) -> tuple[tuple[int, ...], list[F64]]:
-    a = _quat(q0, "q0", finite=False)
-    b = _quat(q1, "q1", finite=False)
+    a = quaternion_arg(q0, "q0", finite=False)
+    b = quaternion_arg(q1, "q1", finite=False)
     ta = _t(t, finite=False)
-    return _pair([(a, 1, "q0"), (b, 1, "q1"), (ta, 0, "t")])
+    return pair_rows([(a, 1, "q0"), (b, 1, "q1"), (ta, 0, "t")])
 
 
 def _explain_ends(q0: F64, q1: F64, t: F64, row: int) -> None:
     check_finite(q0, "q0", "quaternion")
     check_finite(q1, "q1", "quaternion")
     check_finite(t, "t", "interpolation parameter")
-    _explain_quaternion(q0, "q0", row)
-    _explain_quaternion(q1, "q1", row)
+    explain_quaternion(q0, "q0", row)
+    explain_quaternion(q1, "q1", row)
 
 
 def slerp(q0: ArrayLike, q1: ArrayLike, t: ArrayLike) -> F64:
@@ -131,8 +138,8 @@ def matrix_lerp(R0: ArrayLike, R1: ArrayLike, t: ArrayLike) -> F64:
     -------
     R : ndarray, shape (..., 3, 3)
     """
-    A = _mat(R0, "R0")
-    B = _mat(R1, "R1")
+    A = matrix_arg(R0, "R0")
+    B = matrix_arg(R1, "R1")
     ta = _t(t)
     shape, (af, bf, tf) = broadcast_flat([(A, 2, "R0"), (B, 2, "R1"), (ta, 0, "t")])
     tt = tf[:, None, None]
@@ -161,8 +168,8 @@ def euler_lerp(a0: ArrayLike, a1: ArrayLike, t: ArrayLike, seq: str | None = Non
     angles : ndarray, shape (..., 3)
         Or, with ``seq``, matrices of shape ``(..., 3, 3)``.
     """
-    A = _angles(a0)
-    B = _angles(a1)
+    A = euler_arg(a0)
+    B = euler_arg(a1)
     ta = _t(t)
     shape, (af, bf, tf) = broadcast_flat([(A, 1, "a0"), (B, 1, "a1"), (ta, 0, "t")])
     ang = (af + tf[:, None] * (bf - af)).reshape((*shape, 3))

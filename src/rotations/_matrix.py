@@ -10,23 +10,18 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import _kernels as K
-from ._quaternion import (
-    _explain_quaternion,
-    _quat,
-    _rows,
-    _scalar,
-    _vec,
-    axis_angle_from_quaternion,
-    quaternion_from_rotation_vector,
-    rotation_vector_from_quaternion,
-)
 from ._validation import (
-    as_float_array,
-    broadcast_flat,
+    as_rows,
     check_finite,
+    check_rotation_block,
+    explain_quaternion,
     is_vector,
+    matrix_arg,
     parse_axis,
     parse_count,
+    quaternion_arg,
+    rotation_error,
+    scalar_arg,
 )
 
 F64 = NDArray[np.float64]
@@ -36,21 +31,13 @@ ROTATION_ATOL = 1e-6
 
 __all__ = [
     "ROTATION_ATOL",
-    "axis_angle_from_matrix",
     "elementary_matrix",
     "identity_matrix",
     "is_rotation_matrix",
-    "matrix_from_axis_angle",
     "matrix_from_quaternion",
-    "matrix_from_rotation_vector",
     "nearest_rotation_matrix",
     "quaternion_from_matrix",
-    "rotation_vector_from_matrix",
 ]
-
-
-def _mat(R: ArrayLike, name: str = "R", finite: bool = True) -> F64:
-    return as_float_array(R, name, (3, 3), "matrix", finite)
 
 
 def identity_matrix(shape: int | tuple[int, ...] = ()) -> F64:
@@ -93,7 +80,7 @@ def elementary_matrix(axis: str, angle: ArrayLike) -> F64:
     R : ndarray, shape (..., 3, 3)
     """
     i = parse_axis(axis)
-    th = _scalar(angle, "angle", "angle")
+    th = scalar_arg(angle, "angle", "angle")
     c = np.cos(th)
     s = np.sin(th)
     j, k = (i + 1) % 3, (i + 2) % 3
@@ -130,51 +117,15 @@ def matrix_from_quaternion(q: ArrayLike) -> F64:
         out = np.empty((3, 3))
         if K.matrix_from_quaternion_one(q, out) < 0:
             return out
-    qa = _quat(q, finite=False)
-    flat = _rows(qa, 1)
+    qa = quaternion_arg(q, finite=False)
+    flat = as_rows(qa, 1)
     out, bad = K.matrix_from_quaternion_rows(flat, np.empty((flat.shape[0], 3, 3)))
     if bad >= 0:
-        _explain_quaternion(flat, "q", bad, given=qa)
+        explain_quaternion(flat, "q", bad, given=qa)
     return out.reshape((*qa.shape[:-1], 3, 3))
 
 
-def _rotation_error(Rb: F64) -> tuple[F64, F64]:
-    """Per-matrix ``max |R^T R - I|`` and determinant of a ``(k, 3, 3)`` block."""
-    r = [[Rb[:, i, j] for j in range(3)] for i in range(3)]
-    c = [(r[0][j], r[1][j], r[2][j]) for j in range(3)]
-
-    def dot(a: tuple[F64, F64, F64], b: tuple[F64, F64, F64]) -> F64:
-        out = a[0] * b[0]
-        out += a[1] * b[1]
-        out += a[2] * b[2]
-        return out
-
-    err = np.abs(dot(c[0], c[0]) - 1.0)
-    np.maximum(err, np.abs(dot(c[1], c[1]) - 1.0), out=err)
-    np.maximum(err, np.abs(dot(c[2], c[2]) - 1.0), out=err)
-    np.maximum(err, np.abs(dot(c[0], c[1])), out=err)
-    np.maximum(err, np.abs(dot(c[0], c[2])), out=err)
-    np.maximum(err, np.abs(dot(c[1], c[2])), out=err)
-    det = r[0][0] * (r[1][1] * r[2][2] - r[1][2] * r[2][1])
-    det -= r[0][1] * (r[1][0] * r[2][2] - r[1][2] * r[2][0])
-    det += r[0][2] * (r[1][0] * r[2][1] - r[1][1] * r[2][0])
-    return err, det
-
-
-def _check_rotation_block(Rb: F64, offset: int, atol: float, name: str) -> None:
-    err, det = _rotation_error(Rb)
-    bad = (err > atol) | (det <= 0)
-    if bad.any():
-        i = int(np.flatnonzero(bad)[0])
-        raise ValueError(
-            f"{name}: matrix must be a rotation (orthonormal, R^T R = I within "
-            f"atol={atol:g} entrywise, and det(R) = +1), got max|R^T R - I| = {err[i]:.3g} "
-            f"and det = {det[i]:.6g} at flattened index {offset + i}; pass nearest=True "
-            f"to use the nearest rotation"
-        )
-
-
-def _shepperd(R: F64, validate: bool, atol: float, name: str) -> F64:
+def shepperd_rows(R: F64, validate: bool, atol: float, name: str) -> F64:
     """Canonical unit quaternions of C-contiguous ``(n, 3, 3)`` rotation matrices."""
     out, bad = K.quaternion_from_matrix_rows(
         R, bool(validate), float(atol), np.empty((R.shape[0], 4))
@@ -182,7 +133,7 @@ def _shepperd(R: F64, validate: bool, atol: float, name: str) -> F64:
     if bad >= 0:
         check_finite(R, name, "matrix")
         if validate:
-            _check_rotation_block(R[bad : bad + 1], bad, atol, name)
+            check_rotation_block(R[bad : bad + 1], bad, atol, name)
         raise ValueError(
             f"{name}: matrix entries must be small enough for a finite quaternion, got "
             f"{R[bad].tolist()} at flattened index {bad}"
@@ -210,7 +161,7 @@ def nearest_rotation_matrix(R: ArrayLike) -> F64:
     ValueError
         NaN/inf, wrong trailing shape, or rank below 2 (no unique nearest rotation).
     """
-    Ra = _mat(R)
+    Ra = matrix_arg(R)
     if Ra.size == 0:
         return Ra.copy()
     u, s, vt = np.linalg.svd(Ra)
@@ -241,9 +192,9 @@ def is_rotation_matrix(R: ArrayLike, atol: float = ROTATION_ATOL) -> NDArray[np.
     -------
     ok : ndarray of bool, shape (...)
     """
-    Ra = _mat(R)
+    Ra = matrix_arg(R)
     flat = Ra.reshape(-1, 3, 3)
-    err, det = _rotation_error(flat)
+    err, det = rotation_error(flat)
     return ((err <= atol) & (det > 0)).reshape(Ra.shape[:-2])
 
 
@@ -291,117 +242,8 @@ def quaternion_from_matrix(
         ``nearest``) a matrix that is not a rotation within ``atol``:
         reflections, scalings and shears are rejected.
     """
-    Ra = _mat(R, finite=nearest)
+    Ra = matrix_arg(R, finite=nearest)
     if nearest:
         Ra = nearest_rotation_matrix(Ra)
-    q = _shepperd(_rows(Ra, 2), validate and not nearest, atol, "R")
+    q = shepperd_rows(as_rows(Ra, 2), validate and not nearest, atol, "R")
     return q.reshape((*Ra.shape[:-2], 4))
-
-
-def matrix_from_axis_angle(axis: ArrayLike, angle: ArrayLike) -> F64:
-    """Rotation matrix by Rodrigues' formula ``I + sin θ [n]x + (1 - cos θ) [n]x^2``.
-
-    Convention: right-handed (counter-clockwise looking down the axis),
-    active, column vectors, radians; the axis is normalised.
-
-    Parameters
-    ----------
-    axis : array_like, shape (..., 3)
-        Non-zero axes.
-    angle : array_like, shape (...)
-        Angles in radians (broadcast with the leading axes of ``axis``).
-
-    Returns
-    -------
-    R : ndarray, shape (..., 3, 3)
-
-    Raises
-    ------
-    ValueError
-        Zero axis, NaN/inf, wrong trailing shape.
-    """
-    ax = _vec(axis, "axis", "rotation axis")
-    an = _scalar(angle, "angle", "angle")
-    shape, (af, tf) = broadcast_flat([(ax, 1, "axis"), (an, 0, "angle")])
-    u = K.normalize(af, "axis", "rotation axis")
-    x, y, z = u[:, 0], u[:, 1], u[:, 2]
-    c = np.cos(tf)
-    s = np.sin(tf)
-    C = 2.0 * np.sin(0.5 * tf) ** 2  # 1 - cos, accurate for small angles
-    out = np.empty((af.shape[0], 3, 3))
-    out[:, 0, 0] = c + x * x * C
-    out[:, 1, 1] = c + y * y * C
-    out[:, 2, 2] = c + z * z * C
-    xyC = x * y * C
-    xzC = x * z * C
-    yzC = y * z * C
-    out[:, 0, 1] = xyC - z * s
-    out[:, 1, 0] = xyC + z * s
-    out[:, 0, 2] = xzC + y * s
-    out[:, 2, 0] = xzC - y * s
-    out[:, 1, 2] = yzC - x * s
-    out[:, 2, 1] = yzC + x * s
-    return out.reshape((*shape, 3, 3))
-
-
-def axis_angle_from_matrix(
-    R: ArrayLike, *, validate: bool = True, atol: float = ROTATION_ATOL
-) -> tuple[F64, F64]:
-    """Axis and angle of a rotation matrix.
-
-    Convention: right-handed, active, column vectors, radians.  Goes through
-    the Shepperd quaternion, so it is robust near 0 and π.
-
-    Parameters
-    ----------
-    R : array_like, shape (..., 3, 3)
-        Rotation matrices (checked as in :func:`quaternion_from_matrix`).
-    validate, atol
-        As in :func:`quaternion_from_matrix`.
-
-    Returns
-    -------
-    axis : ndarray, shape (..., 3)
-        Unit axis; ``(1, 0, 0)`` for the identity.
-    angle : ndarray, shape (...)
-        In ``[0, π]``.
-    """
-    return axis_angle_from_quaternion(quaternion_from_matrix(R, validate=validate, atol=atol))
-
-
-def matrix_from_rotation_vector(rotvec: ArrayLike) -> F64:
-    """Rotation matrix of a rotation vector ``θ n``.
-
-    Convention: right-handed, active, column vectors, radians.
-
-    Parameters
-    ----------
-    rotvec : array_like, shape (..., 3)
-
-    Returns
-    -------
-    R : ndarray, shape (..., 3, 3)
-    """
-    return matrix_from_quaternion(quaternion_from_rotation_vector(rotvec))
-
-
-def rotation_vector_from_matrix(
-    R: ArrayLike, *, validate: bool = True, atol: float = ROTATION_ATOL
-) -> F64:
-    """Rotation vector ``θ n`` (``θ`` in ``[0, π]``) of a rotation matrix.
-
-    Convention: right-handed, active, column vectors, radians.
-
-    Parameters
-    ----------
-    R : array_like, shape (..., 3, 3)
-    validate, atol
-        As in :func:`quaternion_from_matrix`.
-
-    Returns
-    -------
-    rotvec : ndarray, shape (..., 3)
-    """
-    return rotation_vector_from_quaternion(quaternion_from_matrix(R, validate=validate, atol=atol))
-
-

@@ -1,4 +1,4 @@
-"""Quaternion algebra and quaternion <-> axis-angle / rotation vector.
+"""Quaternion algebra: products, inverses, norms, the canonical sign, rotating vectors.
 
 Convention: Hamilton quaternions (ij = k) stored scalar-first ``(w, x, y, z)``;
 a non-zero ``q`` acts on column vectors as the active rotation
@@ -14,83 +14,33 @@ from numpy.typing import ArrayLike, NDArray
 
 from . import _kernels as K
 from ._validation import (
-    as_float_array,
+    as_rows,
     broadcast_flat,
     broadcast_leads,
     check_finite,
+    explain_quaternion,
     is_vector,
+    pair_rows,
     parse_count,
+    quaternion_arg,
     raise_zero,
+    vector_arg,
 )
 
 F64 = NDArray[np.float64]
 
 __all__ = [
-    "axis_angle_from_quaternion",
     "compose_quaternions",
     "identity_quaternion",
     "quaternion_angle_distance",
     "quaternion_canonical",
     "quaternion_conjugate",
-    "quaternion_from_axis_angle",
-    "quaternion_from_rotation_vector",
     "quaternion_inverse",
     "quaternion_multiply",
     "quaternion_norm",
     "quaternion_normalize",
     "rotate_vectors",
-    "rotation_vector_from_quaternion",
 ]
-
-
-def _quat(q: ArrayLike, name: str = "q", finite: bool = True) -> F64:
-    return as_float_array(q, name, (4,), "quaternion", finite)
-
-
-def _vec(v: ArrayLike, name: str, what: str = "vector", finite: bool = True) -> F64:
-    return as_float_array(v, name, (3,), what, finite)
-
-
-def _scalar(t: ArrayLike, name: str, what: str, finite: bool = True) -> F64:
-    return as_float_array(t, name, (), what, finite)
-
-
-def _rows(a: F64, core: int) -> F64:
-    """``a`` as C-contiguous rows ``(-1, *core)`` for a kernel (a view when it already is)."""
-    return np.ascontiguousarray(a.reshape((-1, *a.shape[a.ndim - core :])))
-
-
-def _pair(arrays: list[tuple[F64, int, str]]) -> tuple[tuple[int, ...], list[F64]]:
-    """Broadcast leading axes for a pairing kernel: each operand as rows, one row or ``n``.
-
-    An operand whose leading shape is all ones (a single rotation, say) is passed as one row
-    that the kernel reuses for every ``i`` instead of being copied ``n`` times; any other
-    broadcast is materialised.
-    """
-    leads = [a.shape[: a.ndim - nt] for a, nt, _ in arrays]
-    if all(ld == leads[0] for ld in leads):
-        return leads[0], [_rows(a, nt) for a, nt, _ in arrays]
-    shape = broadcast_leads(leads, [nm for _, _, nm in arrays])
-    out = []
-    for (a, nt, _), ld in zip(arrays, leads, strict=True):
-        if all(k == 1 for k in ld):
-            out.append(_rows(a, nt))
-        else:
-            out.append(_rows(np.broadcast_to(a, shape + a.shape[a.ndim - nt :]), nt))
-    return shape, out
-
-
-def _explain_quaternion(
-    flat: F64, name: str, row: int, what: str = "quaternion", given: F64 | None = None
-) -> None:
-    """Raise for row ``row`` of ``flat`` that a kernel could not use: non-finite or zero.
-
-    ``given`` is the array as the caller passed it, so that a non-finite entry is reported
-    at its index there.
-    """
-    check_finite(flat if given is None else given, name, what)
-    if not flat[row if flat.shape[0] > 1 else 0].any():
-        raise_zero(name, what, row)
 
 
 def identity_quaternion(shape: int | tuple[int, ...] = ()) -> F64:
@@ -148,9 +98,9 @@ def quaternion_multiply(p: ArrayLike, q: ArrayLike) -> F64:
         out = np.empty(4)
         if K.multiply_one(p, q, out) < 0:
             return out
-    pa = _quat(p, "p", finite=False)
-    qa = _quat(q, "q", finite=False)
-    shape, (pf, qf) = _pair([(pa, 1, "p"), (qa, 1, "q")])
+    pa = quaternion_arg(p, "p", finite=False)
+    qa = quaternion_arg(q, "q", finite=False)
+    shape, (pf, qf) = pair_rows([(pa, 1, "p"), (qa, 1, "q")])
     out, bad = K.multiply_rows(pf, qf, np.empty((math.prod(shape), 4)))
     if bad >= 0:
         check_finite(pa, "p", "quaternion")
@@ -196,7 +146,7 @@ def quaternion_conjugate(q: ArrayLike) -> F64:
     -------
     q_conj : ndarray, shape (..., 4)
     """
-    qa = _quat(q)
+    qa = quaternion_arg(q)
     return qa * np.array([1.0, -1.0, -1.0, -1.0])
 
 def quaternion_norm(q: ArrayLike) -> F64:
@@ -213,7 +163,7 @@ def quaternion_norm(q: ArrayLike) -> F64:
     norm : ndarray, shape (...)
         Computed without overflow or underflow for finite input.
     """
-    qa = _quat(q)
+    qa = quaternion_arg(q)
     scale = np.abs(qa).max(axis=-1, initial=0.0)
     safe = np.where(scale > 0, scale, 1.0)
     unit = qa / safe[..., None]
@@ -240,11 +190,11 @@ def quaternion_normalize(q: ArrayLike) -> F64:
     ValueError
         For a zero quaternion, NaN/inf, or a wrong trailing shape.
     """
-    qa = _quat(q, finite=False)
-    flat = _rows(qa, 1)
+    qa = quaternion_arg(q, finite=False)
+    flat = as_rows(qa, 1)
     out, bad = K.normalize_rows(flat, np.empty(flat.shape))
     if bad >= 0:
-        _explain_quaternion(flat, "q", bad, given=qa)
+        explain_quaternion(flat, "q", bad, given=qa)
     return out.reshape(qa.shape)
 
 def quaternion_inverse(q: ArrayLike) -> F64:
@@ -267,11 +217,11 @@ def quaternion_inverse(q: ArrayLike) -> F64:
     ValueError
         For a zero quaternion, NaN/inf, or a wrong trailing shape.
     """
-    qa = _quat(q, finite=False)
-    flat = _rows(qa, 1)
+    qa = quaternion_arg(q, finite=False)
+    flat = as_rows(qa, 1)
     out, bad = K.inverse_rows(flat, np.empty(flat.shape))
     if bad >= 0:
-        _explain_quaternion(flat, "q", bad, given=qa)
+        explain_quaternion(flat, "q", bad, given=qa)
     return out.reshape(qa.shape)
 
 def quaternion_canonical(q: ArrayLike) -> F64:
@@ -289,7 +239,7 @@ def quaternion_canonical(q: ArrayLike) -> F64:
     -------
     q_canon : ndarray, shape (..., 4)
     """
-    qa = _quat(q)
+    qa = quaternion_arg(q)
     s = np.sign(qa)
     lead = s[..., 3]
     for i in (2, 1, 0):
@@ -327,14 +277,14 @@ def rotate_vectors(q: ArrayLike, v: ArrayLike) -> F64:
         out = np.empty(3)
         if K.rotate_one(q, v, out) < 0:
             return out
-    qa = _quat(q, finite=False)
-    va = _vec(v, "v", finite=False)
+    qa = quaternion_arg(q, finite=False)
+    va = vector_arg(v, "v", finite=False)
     if qa.size == 4:
         # One rotation over many vectors: the matrix once, then R v per vector.
         lead = broadcast_leads([qa.shape[:-1], va.shape[:-1]], ["q", "v"])
         qf = qa.reshape(4)
         vb = va if va.shape[:-1] == lead else np.broadcast_to(va, (*lead, 3))
-        vf = _rows(vb, 1)
+        vf = as_rows(vb, 1)
         out, bad = K.rotate_by_one(qf, vf, np.empty(vf.shape))
         if bad != -1:
             check_finite(qa, "q", "quaternion")
@@ -343,137 +293,14 @@ def rotate_vectors(q: ArrayLike, v: ArrayLike) -> F64:
             check_finite(va, "v", "vector")
             K.raise_overflow("v")
         return out.reshape((*lead, 3))
-    shape, (qf, vf) = _pair([(qa, 1, "q"), (va, 1, "v")])
+    shape, (qf, vf) = pair_rows([(qa, 1, "q"), (va, 1, "v")])
     out, bad = K.rotate_rows(qf, vf, np.empty((math.prod(shape), 3)))
     if bad >= 0:
         check_finite(qa, "q", "quaternion")
         check_finite(va, "v", "vector")
-        _explain_quaternion(qf, "q", bad)
+        explain_quaternion(qf, "q", bad)
         K.raise_overflow("v")
     return out.reshape((*shape, 3))
-
-def quaternion_from_axis_angle(axis: ArrayLike, angle: ArrayLike) -> F64:
-    """Unit quaternion ``±(cos(θ/2), sin(θ/2) n)`` of a rotation by ``angle`` about ``axis``.
-
-    Convention: right-handed (counter-clockwise looking down the axis),
-    radians, scalar-first Hamilton quaternion; the axis is normalised. The result is the
-    canonical representative of ``±q`` (as :func:`quaternion_canonical`): ``w >= 0``, and
-    when ``w == 0`` (half turns) its first non-zero component is positive. So an angle
-    beyond ``π`` (or below ``-π``) gives the same quaternion as the equivalent angle in
-    ``[-π, π]``; the double cover is not tracked.
-
-    Parameters
-    ----------
-    axis : array_like, shape (..., 3)
-        Non-zero rotation axes.
-    angle : array_like, shape (...)
-        Angles in radians; broadcasts with the leading axes of ``axis``.
-
-    Returns
-    -------
-    q : ndarray, shape (..., 4)
-        Unit quaternions with ``w >= 0``.
-
-    Raises
-    ------
-    ValueError
-        Zero axis, NaN/inf, wrong trailing shape.
-    """
-    ax = _vec(axis, "axis", "rotation axis", finite=False)
-    an = _scalar(angle, "angle", "angle", finite=False)
-    shape, (af, tf) = _pair([(ax, 1, "axis"), (an, 0, "angle")])
-    out, bad = K.quaternion_from_axis_angle_rows(af, tf, np.empty((math.prod(shape), 4)))
-    if bad >= 0:
-        check_finite(ax, "axis", "rotation axis")
-        check_finite(an, "angle", "angle")
-        raise_zero("axis", "rotation axis", bad)
-    return out.reshape((*shape, 4))
-
-
-
-def axis_angle_from_quaternion(q: ArrayLike) -> tuple[F64, F64]:
-    """Axis and angle of the rotation of a quaternion.
-
-    Convention: right-handed, radians, scalar-first Hamilton quaternion; the
-    quaternion is normalised and ``q``, ``-q`` give the same result.
-
-    Parameters
-    ----------
-    q : array_like, shape (..., 4)
-        Non-zero quaternions.
-
-    Returns
-    -------
-    axis : ndarray, shape (..., 3)
-        Unit axis; ``(1, 0, 0)`` for the identity (angle 0).
-    angle : ndarray, shape (...)
-        Angle in ``[0, π]``, computed as ``2 atan2(|v|, w)`` (accurate near 0
-        and π).
-
-    Raises
-    ------
-    ValueError
-        Zero quaternion, NaN/inf, wrong trailing shape.
-    """
-    qa = _quat(q, finite=False)
-    flat = _rows(qa, 1)
-    n = flat.shape[0]
-    axis, angle, bad = K.axis_angle_from_quaternion_rows(flat, np.empty((n, 3)), np.empty(n))
-    if bad >= 0:
-        _explain_quaternion(flat, "q", bad, given=qa)
-    lead = qa.shape[:-1]
-    return axis.reshape((*lead, 3)), angle.reshape(lead)
-
-def quaternion_from_rotation_vector(rotvec: ArrayLike) -> F64:
-    """Unit quaternion of a rotation vector ``r = θ n`` (axis times angle).
-
-    Convention: right-handed, radians, scalar-first Hamilton quaternion;
-    the zero vector is the identity. The result is the canonical representative of ``±q``
-    (as :func:`quaternion_canonical`): ``w >= 0``, and when ``w == 0`` (``|r|`` an odd
-    multiple of ``π``) its first non-zero component is positive.
-
-    Parameters
-    ----------
-    rotvec : array_like, shape (..., 3)
-
-    Returns
-    -------
-    q : ndarray, shape (..., 4)
-        ``±(cos(θ/2), sin(θ/2)/θ r)``; a Taylor series is used for small ``θ``.
-
-    Raises
-    ------
-    ValueError
-        NaN/inf, wrong trailing shape.
-    """
-    r = _vec(rotvec, "rotvec", "rotation vector", finite=False)
-    flat = _rows(r, 1)
-    out, bad = K.quaternion_from_rotation_vector_rows(flat, np.empty((flat.shape[0], 4)))
-    if bad >= 0:
-        check_finite(r, "rotvec", "rotation vector")
-    return out.reshape((*r.shape[:-1], 4))
-
-def rotation_vector_from_quaternion(q: ArrayLike) -> F64:
-    """Rotation vector ``θ n`` with ``θ`` in ``[0, π]``.
-
-    Convention: right-handed, radians, scalar-first Hamilton quaternion;
-    ``q`` and ``-q`` give the same vector.
-
-    Parameters
-    ----------
-    q : array_like, shape (..., 4)
-        Non-zero quaternions (normalised internally).
-
-    Returns
-    -------
-    rotvec : ndarray, shape (..., 3)
-    """
-    qa = _quat(q, finite=False)
-    flat = _rows(qa, 1)
-    out, bad = K.rotation_vector_from_quaternion_rows(flat, np.empty((flat.shape[0], 3)))
-    if bad >= 0:
-        _explain_quaternion(flat, "q", bad, given=qa)
-    return out.reshape((*qa.shape[:-1], 3))
 
 def quaternion_angle_distance(p: ArrayLike, q: ArrayLike) -> F64:
     """Angle of the rotation taking ``p`` to ``q`` (geodesic distance on SO(3)).
@@ -492,8 +319,8 @@ def quaternion_angle_distance(p: ArrayLike, q: ArrayLike) -> F64:
         In ``[0, π]``, computed as ``4 atan2(|p̂ - σq̂|, |p̂ + σq̂|)`` with
         ``σ = sign(p̂·q̂)``, accurate also for tiny angles.
     """
-    pa = _quat(p, "p")
-    qa = _quat(q, "q")
+    pa = quaternion_arg(p, "p")
+    qa = quaternion_arg(q, "q")
     shape, (pf, qf) = broadcast_flat([(pa, 1, "p"), (qa, 1, "q")])
     a = K.normalize(pf, "p")
     b = K.normalize(qf, "q")

@@ -16,16 +16,29 @@ __all__ = [
     "BLOCK",
     "GimbalLockWarning",
     "as_float_array",
+    "as_rows",
     "blocks",
     "broadcast_flat",
     "broadcast_leads",
     "check_finite",
+    "check_rotation_block",
+    "euler_arg",
+    "explain_quaternion",
     "fix_block_norm",
     "is_vector",
+    "matrix_arg",
+    "pair_rows",
     "parse_axis",
+    "parse_choice",
     "parse_count",
     "parse_seq",
+    "positive_arg",
+    "quaternion_arg",
     "raise_zero",
+    "rotation_error",
+    "scalar_arg",
+    "sequence_arg",
+    "vector_arg",
 ]
 
 #: Rows processed per block by the column-wise kernels (fits in L2 cache).
@@ -312,3 +325,138 @@ def parse_axis(axis: object) -> int:
     if isinstance(axis, int | np.integer) and not isinstance(axis, bool) and 0 <= axis <= 2:
         return int(axis)
     raise ValueError(f"axis must be one of 'x', 'y', 'z' (or 0, 1, 2), got {axis!r}")
+
+
+# --------------------------------------------------------------------------- arguments
+# The argument helpers of the numeric core: each converts one argument (or checks one row a
+# kernel refused) and raises the package's ValueError naming what was expected and what came.
+
+F64 = NDArray[np.float64]
+
+
+def quaternion_arg(q: ArrayLike, name: str = "q", finite: bool = True) -> F64:
+    """``q`` as a float64 array of quaternions, shape ``(..., 4)``."""
+    return as_float_array(q, name, (4,), "quaternion", finite)
+
+
+def vector_arg(v: ArrayLike, name: str, what: str = "vector", finite: bool = True) -> F64:
+    """``v`` as a float64 array of 3-vectors, shape ``(..., 3)``."""
+    return as_float_array(v, name, (3,), what, finite)
+
+
+def scalar_arg(t: ArrayLike, name: str, what: str, finite: bool = True) -> F64:
+    """``t`` as a float64 array of scalars, any shape."""
+    return as_float_array(t, name, (), what, finite)
+
+
+def as_rows(a: F64, core: int) -> F64:
+    """``a`` as C-contiguous rows ``(-1, *core)`` for a kernel (a view when it already is)."""
+    return np.ascontiguousarray(a.reshape((-1, *a.shape[a.ndim - core :])))
+
+
+def pair_rows(arrays: list[tuple[F64, int, str]]) -> tuple[tuple[int, ...], list[F64]]:
+    """Broadcast leading axes for a pairing kernel: each operand as rows, one row or ``n``.
+
+    An operand whose leading shape is all ones (a single rotation, say) is passed as one row
+    that the kernel reuses for every ``i`` instead of being copied ``n`` times; any other
+    broadcast is materialised.
+    """
+    leads = [a.shape[: a.ndim - nt] for a, nt, _ in arrays]
+    if all(ld == leads[0] for ld in leads):
+        return leads[0], [as_rows(a, nt) for a, nt, _ in arrays]
+    shape = broadcast_leads(leads, [nm for _, _, nm in arrays])
+    out = []
+    for (a, nt, _), ld in zip(arrays, leads, strict=True):
+        if all(k == 1 for k in ld):
+            out.append(as_rows(a, nt))
+        else:
+            out.append(as_rows(np.broadcast_to(a, shape + a.shape[a.ndim - nt :]), nt))
+    return shape, out
+
+
+def explain_quaternion(
+    flat: F64, name: str, row: int, what: str = "quaternion", given: F64 | None = None
+) -> None:
+    """Raise for row ``row`` of ``flat`` that a kernel could not use: non-finite or zero.
+
+    ``given`` is the array as the caller passed it, so that a non-finite entry is reported
+    at its index there.
+    """
+    check_finite(flat if given is None else given, name, what)
+    if not flat[row if flat.shape[0] > 1 else 0].any():
+        raise_zero(name, what, row)
+
+
+def euler_arg(a: ArrayLike, finite: bool = True) -> F64:
+    """``a`` as a float64 array of Euler angle triples, shape ``(..., 3)``, radians."""
+    return as_float_array(a, "angles", (3,), "Euler angle triple", finite)
+
+
+def matrix_arg(R: ArrayLike, name: str = "R", finite: bool = True) -> F64:
+    """``R`` as a float64 array of 3x3 matrices, shape ``(..., 3, 3)``."""
+    return as_float_array(R, name, (3, 3), "matrix", finite)
+
+
+def rotation_error(Rb: F64) -> tuple[F64, F64]:
+    """Per-matrix ``max |R^T R - I|`` and determinant of a ``(k, 3, 3)`` block."""
+    r = [[Rb[:, i, j] for j in range(3)] for i in range(3)]
+    c = [(r[0][j], r[1][j], r[2][j]) for j in range(3)]
+
+    def dot(a: tuple[F64, F64, F64], b: tuple[F64, F64, F64]) -> F64:
+        out = a[0] * b[0]
+        out += a[1] * b[1]
+        out += a[2] * b[2]
+        return out
+
+    err = np.abs(dot(c[0], c[0]) - 1.0)
+    np.maximum(err, np.abs(dot(c[1], c[1]) - 1.0), out=err)
+    np.maximum(err, np.abs(dot(c[2], c[2]) - 1.0), out=err)
+    np.maximum(err, np.abs(dot(c[0], c[1])), out=err)
+    np.maximum(err, np.abs(dot(c[0], c[2])), out=err)
+    np.maximum(err, np.abs(dot(c[1], c[2])), out=err)
+    det = r[0][0] * (r[1][1] * r[2][2] - r[1][2] * r[2][1])
+    det -= r[0][1] * (r[1][0] * r[2][2] - r[1][2] * r[2][0])
+    det += r[0][2] * (r[1][0] * r[2][1] - r[1][1] * r[2][0])
+    return err, det
+
+
+def check_rotation_block(Rb: F64, offset: int, atol: float, name: str) -> None:
+    """Raise for the first matrix of ``Rb`` that is not a rotation within ``atol``."""
+    err, det = rotation_error(Rb)
+    bad = (err > atol) | (det <= 0)
+    if bad.any():
+        i = int(np.flatnonzero(bad)[0])
+        raise ValueError(
+            f"{name}: matrix must be a rotation (orthonormal, R^T R = I within "
+            f"atol={atol:g} entrywise, and det(R) = +1), got max|R^T R - I| = {err[i]:.3g} "
+            f"and det = {det[i]:.6g} at flattened index {offset + i}; pass nearest=True "
+            f"to use the nearest rotation"
+        )
+
+
+def parse_choice(value: object, name: str, options: tuple[str, ...]) -> str:
+    """``value`` if it is one of ``options``, else the ValueError listing them."""
+    if isinstance(value, str) and value in options:
+        return value
+    raise ValueError(f"{name} must be one of {options}, got {value!r}")
+
+
+def positive_arg(x: ArrayLike, name: str, what: str) -> F64:
+    """``x`` as a float64 array of finite, strictly positive numbers (a step, a scale...)."""
+    arr = scalar_arg(x, name, what)
+    if arr.size and not (arr > 0).all():
+        idx = tuple(int(i) for i in np.argwhere(~(arr > 0))[0])
+        raise ValueError(
+            f"{name}: {what} must be positive, got {float(arr[idx])!r} at index {idx}"
+        )
+    return arr
+
+
+def sequence_arg(q: ArrayLike, name: str, min_len: int) -> F64:
+    """Quaternion sequences, shape ``(..., n, 4)`` with ``n >= min_len`` (not normalised)."""
+    arr = quaternion_arg(q, name)
+    if arr.ndim < 2 or arr.shape[-2] < min_len:
+        raise ValueError(
+            f"{name} must have shape (..., n, 4) with n >= {min_len}, got shape {arr.shape}"
+        )
+    return arr

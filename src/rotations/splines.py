@@ -43,14 +43,10 @@ from collections.abc import Callable
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ._quaternion import (
-    quaternion_conjugate,
-    quaternion_multiply,
-    quaternion_normalize,
-    rotation_vector_from_quaternion,
-)
+from ._axis_angle import rotation_vector_from_quaternion
+from ._quaternion import quaternion_conjugate, quaternion_multiply, quaternion_normalize
 from ._quaternion_exp import quaternion_exp, quaternion_log, quaternion_power
-from ._validation import as_float_array
+from ._validation import as_float_array, parse_choice, positive_arg, sequence_arg
 
 F64 = NDArray[np.float64]
 Curve = Callable[..., F64]
@@ -172,9 +168,7 @@ def make_continuous(q: ArrayLike) -> F64:
     q_cont : ndarray, shape (..., n, 4)
         The same rotations, unit length, the first of each sequence unchanged in sign.
     """
-    u = _unit(q, "q")
-    if u.ndim < 2:
-        raise ValueError(f"q must have shape (..., n, 4), got {u.shape}")
+    u = quaternion_normalize(sequence_arg(q, "q", 1))
     dots = np.einsum("...i,...i->...", u[..., 1:, :], u[..., :-1, :])
     flips = np.cumprod(np.where(dots < 0, -1.0, 1.0), axis=-1)
     u[..., 1:, :] *= flips[..., None]
@@ -421,9 +415,7 @@ def de_casteljau(control: ArrayLike, h: ArrayLike) -> F64:
     q : ndarray, shape (..., 4)
         Unit quaternions; the first control point at ``h = 0``, the last at ``h = 1``.
     """
-    pts = _unit(control, "control")
-    if pts.ndim < 2 or pts.shape[-2] < 2:
-        raise ValueError(f"control must have shape (..., N, 4) with N >= 2, got {pts.shape}")
+    pts = quaternion_normalize(sequence_arg(control, "control", 2))
     ha = as_float_array(h, "h", (), "curve parameter")[..., None]
     while pts.shape[-2] > 1:
         pts = slerp_no_flip(pts[..., :-1, :], pts[..., 1:, :], ha)
@@ -541,8 +533,7 @@ def cumulative_bspline(
     q : ndarray, shape (..., 4)
         Unit quaternions.
     """
-    if ends not in BSPLINE_ENDS:
-        raise ValueError(f"ends must be one of {BSPLINE_ENDS}, got {ends!r}")
+    parse_choice(ends, "ends", BSPLINE_ENDS)
     q = _keys(keys)
     tk = _times(times, len(q))
     L = _chords(q)
@@ -579,12 +570,8 @@ def angular_velocity(q: ArrayLike, dt: float | ArrayLike = 1.0) -> F64:
     omega : ndarray, shape (..., n - 1, 3)
         Angular velocity of each step, radians per unit time.
     """
-    u = _unit(q, "q")
-    if u.ndim < 2 or u.shape[-2] < 2:
-        raise ValueError(f"q must have shape (..., n, 4) with n >= 2, got {u.shape}")
-    step = np.asarray(dt, dtype=np.float64)
-    if not np.all(np.isfinite(step)) or np.any(step <= 0):
-        raise ValueError("dt must be finite and positive")
+    u = quaternion_normalize(sequence_arg(q, "q", 2))
+    step = positive_arg(dt, "dt", "time step")
     rel = quaternion_multiply(u[..., 1:, :], quaternion_conjugate(u[..., :-1, :]))
     return rotation_vector_from_quaternion(rel) / step[..., None]
 

@@ -22,6 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .._axis_angle import quaternion_from_axis_angle
 from .._kinematics import (
     check_frame,
     check_method,
@@ -29,7 +30,7 @@ from .._kinematics import (
     integrate_quaternion_kernel,
 )
 from .._matrix import matrix_from_quaternion, quaternion_from_matrix
-from .._quaternion import quaternion_angle_distance, quaternion_from_axis_angle, quaternion_multiply
+from .._quaternion import quaternion_angle_distance, quaternion_multiply
 from .._validation import as_float_array
 from .timing import SideBySide, single_threaded_blas, time_side_by_side
 

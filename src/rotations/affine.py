@@ -21,6 +21,8 @@ from typing import Literal
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from ._validation import as_float_array, broadcast_leads, parse_choice
+
 __all__ = [
     "apply_homogeneous",
     "centre_of_mass",
@@ -33,37 +35,21 @@ __all__ = [
 ]
 
 
-def _finite(name: str, value: ArrayLike) -> NDArray[np.float64]:
-    try:
-        arr = np.asarray(value, dtype=np.float64)
-    except (TypeError, ValueError) as error:
-        raise ValueError(f"{name} must be an array of numbers, got {value!r}") from error
-    if not np.all(np.isfinite(arr)):
-        raise ValueError(f"{name} must be finite, got non-finite entries")
-    return arr
+def _numbers(name: str, value: ArrayLike, what: str) -> NDArray[np.float64]:
+    return as_float_array(value, name, (), what)
 
 
-def _points(name: str, value: ArrayLike) -> NDArray[np.float64]:
-    arr = _finite(name, value)
-    if arr.ndim == 0 or arr.shape[-1] != 3:
-        raise ValueError(f"{name} must have shape (..., 3), got {arr.shape}")
-    return arr
+def _points(name: str, value: ArrayLike, what: str = "points") -> NDArray[np.float64]:
+    return as_float_array(value, name, (3,), what)
 
 
 def _matrices(name: str, value: ArrayLike) -> NDArray[np.float64]:
-    arr = _finite(name, value)
-    if arr.ndim < 2 or arr.shape[-2:] != (3, 3):
-        raise ValueError(f"{name} must have shape (..., 3, 3), got {arr.shape}")
-    return arr
+    return as_float_array(value, name, (3, 3), "matrix")
 
 
 def _broadcast(*arrays: tuple[str, NDArray[np.float64], int]) -> None:
-    """Raise a ValueError naming the inputs if their batch shapes do not broadcast."""
-    try:
-        np.broadcast_shapes(*(a.shape[: a.ndim - core] for _, a, core in arrays))
-    except ValueError as error:
-        shapes = ", ".join(f"{n} {a.shape}" for n, a, _ in arrays)
-        raise ValueError(f"batch shapes do not broadcast: {shapes}") from error
+    """Raise the package's ValueError naming each input's batch shape if they do not broadcast."""
+    broadcast_leads([a.shape[: a.ndim - core] for _, a, core in arrays], [n for n, _, _ in arrays])
 
 
 def translate(points: ArrayLike, t: ArrayLike) -> NDArray[np.float64]:
@@ -81,7 +67,7 @@ def translate(points: ArrayLike, t: ArrayLike) -> NDArray[np.float64]:
     ndarray, shape (..., 3)
         The translated points.
     """
-    p, tv = _points("points", points), _points("t", t)
+    p, tv = _points("points", points), _points("t", t, "translation")
     _broadcast(("points", p, 1), ("t", tv, 1))
     return p + tv
 
@@ -107,10 +93,12 @@ def scale(
         The scaled points.
     """
     p = _points("points", points)
-    s = _finite("factors", factors)
+    s = _numbers("factors", factors, "scale factors")
     if s.ndim > 0 and s.shape[-1] not in (1, 3):
-        raise ValueError(f"factors must be a number or have shape (..., 3), got {s.shape}")
-    c = np.zeros(3) if about is None else _points("about", about)
+        raise ValueError(
+            f"factors must be a number or have shape (..., 3) or (..., 1), got shape {s.shape}"
+        )
+    c = np.zeros(3) if about is None else _points("about", about, "pivot")
     _broadcast(("points", p, 1), ("factors", s, 1 if s.ndim else 0), ("about", c, 1))
     return s * (p - c) + c
 
@@ -132,7 +120,7 @@ def rotate_about(points: ArrayLike, R: ArrayLike, pivot: ArrayLike) -> NDArray[n
     ndarray, shape (..., 3)
         The rotated points.
     """
-    p, M, c = _points("points", points), _matrices("R", R), _points("pivot", pivot)
+    p, M, c = _points("points", points), _matrices("R", R), _points("pivot", pivot, "pivot")
     _broadcast(("points", p, 1), ("R", M, 2), ("pivot", c, 1))
     return np.einsum("...ij,...j->...i", M, p - c) + c
 
@@ -157,12 +145,12 @@ def homogeneous_matrix(
         ``[[R @ diag(s), t], [0, 0, 0, 1]]``, broadcast over the batch shapes of the inputs.
     """
     M = np.eye(3) if R is None else _matrices("R", R)
-    tv = np.zeros(3) if t is None else _points("t", t)
-    sv = np.ones(3) if s is None else _finite("s", s)
+    tv = np.zeros(3) if t is None else _points("t", t, "translation")
+    sv = np.ones(3) if s is None else _numbers("s", s, "scale factors")
     if sv.ndim == 0:
         sv = np.full(3, float(sv))
     elif sv.shape[-1] != 3:
-        raise ValueError(f"s must be a number or have shape (..., 3), got {sv.shape}")
+        raise ValueError(f"s must be a number or have shape (..., 3), got shape {sv.shape}")
     _broadcast(("R", M, 2), ("t", tv, 1), ("s", sv, 1))
     linear = M * sv[..., None, :]  # R @ diag(s): column j of R times s_j
     batch = np.broadcast_shapes(linear.shape[:-2], tv.shape[:-1])
@@ -196,14 +184,17 @@ def apply_homogeneous(H: ArrayLike, points: ArrayLike) -> NDArray[np.float64]:
     ValueError
         On bad shapes, non-finite input, or a point sent to infinity (``w = 0``).
     """
-    M, p = _finite("H", H), _points("points", points)
-    if M.ndim < 2 or M.shape[-2:] != (4, 4):
-        raise ValueError(f"H must have shape (..., 4, 4), got {M.shape}")
+    M = as_float_array(H, "H", (4, 4), "homogeneous matrix")
+    p = _points("points", points)
     _broadcast(("H", M, 2), ("points", p, 1))
     out = np.einsum("...ij,...j->...i", M[..., :, :3], p) + M[..., :, 3]
     w = out[..., 3:]
     if np.any(w == 0):
-        raise ValueError("H sends a point to infinity (homogeneous coordinate w = 0)")
+        idx = tuple(int(i) for i in np.argwhere(w[..., 0] == 0)[0])
+        raise ValueError(
+            "H must keep every point finite (homogeneous coordinate w != 0), got w = 0 "
+            f"for the point at batch index {idx}: H sends it to infinity"
+        )
     return out[..., :3] / w
 
 
@@ -218,7 +209,7 @@ def centroid(vertices: ArrayLike) -> NDArray[np.float64]:
     -------
     ndarray, shape (..., 3)
     """
-    v = _points("vertices", vertices)
+    v = _points("vertices", vertices, "vertices")
     if v.ndim < 2 or v.shape[-2] == 0:
         raise ValueError(f"vertices must have shape (..., V, 3) with V >= 1, got {v.shape}")
     return v.mean(axis=-2)
@@ -244,7 +235,7 @@ def triangulate(faces: Sequence[Sequence[int]] | ArrayLike) -> NDArray[np.int64]
             raise ValueError(f"each face needs at least 3 vertices, got {f}")
         triangles += [(f[0], f[k], f[k + 1]) for k in range(1, len(f) - 1)]
     if not triangles:
-        raise ValueError("faces is empty")
+        raise ValueError("faces must hold at least one face, got none")
     return np.asarray(triangles, dtype=np.int64)
 
 
@@ -271,7 +262,8 @@ def centre_of_mass(
     -------
     ndarray, shape (3,)
     """
-    v = _points("vertices", vertices)
+    parse_choice(kind, "kind", ("surface", "solid"))
+    v = _points("vertices", vertices, "vertices")
     if v.ndim != 2:
         raise ValueError(f"vertices must have shape (V, 3), got {v.shape}")
     tri = triangulate(faces)
@@ -281,12 +273,13 @@ def centre_of_mass(
     if kind == "surface":
         weight = 0.5 * np.linalg.norm(np.cross(b - a, c - a), axis=1)
         centres = (a + b + c) / 3
-    elif kind == "solid":
+    else:  # "solid"
         weight = np.einsum("ij,ij->i", a, np.cross(b, c)) / 6
         centres = (a + b + c) / 4
-    else:
-        raise ValueError(f"kind must be 'surface' or 'solid', got {kind!r}")
     total = weight.sum()
     if abs(total) <= 1e-300:
-        raise ValueError(f"the mesh has zero {'area' if kind == 'surface' else 'volume'}")
+        what = "area" if kind == "surface" else "volume"
+        raise ValueError(
+            f"the mesh must have a non-zero {what}, got a total {what} of {float(total)!r}"
+        )
     return (weight[:, None] * centres).sum(axis=0) / total

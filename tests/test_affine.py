@@ -1,4 +1,4 @@
-"""rotations.transforms: translation, scale, pivots, 4x4 homogeneous matrices, mesh centres."""
+"""rotations.affine: translation, scale, pivots, 4x4 homogeneous matrices, mesh centres."""
 
 from __future__ import annotations
 
@@ -8,8 +8,8 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 import rotations as rt
+from rotations import affine as tr
 from rotations import models
-from rotations import transforms as tr
 
 coords = st.floats(-10, 10, allow_nan=False)
 point = st.tuples(coords, coords, coords).map(np.array)
@@ -134,22 +134,46 @@ def test_triangulate_fans_polygons():
     [
         (
             lambda: tr.translate(np.zeros((4, 2)), (1, 2, 3)),
-            r"points must have shape \(\.\.\., 3\)",
+            r"points: points must have trailing shape \(3,\), got shape \(4, 2\)",
         ),
-        (lambda: tr.translate(np.zeros((4, 3)), (1, 2)), r"t must have shape"),
-        (lambda: tr.translate(np.zeros((4, 3)), np.zeros((5, 3))), "do not broadcast"),
-        (lambda: tr.translate([[np.nan, 0, 0]], (1, 2, 3)), "finite"),
+        (
+            lambda: tr.translate(np.zeros((4, 3)), (1, 2)),
+            r"t: translation must have trailing shape \(3,\), got shape \(2,\)",
+        ),
+        (
+            lambda: tr.translate(np.zeros((4, 3)), np.zeros((5, 3))),
+            r"points has leading shape \(4,\), t has leading shape \(5,\)",
+        ),
+        (
+            lambda: tr.translate([[np.nan, 0, 0]], (1, 2, 3)),
+            r"must contain only finite numbers, got nan",
+        ),
         (lambda: tr.scale(np.zeros((4, 3)), (1, 2)), "factors must be a number"),
-        (lambda: tr.scale(np.zeros((4, 3)), 2.0, about=(0, 0)), "about must have shape"),
-        (lambda: tr.rotate_about(np.zeros(3), np.eye(4), np.zeros(3)), r"R must have shape"),
+        (
+            lambda: tr.scale(np.zeros((4, 3)), 2.0, about=(0, 0)),
+            r"about: pivot must have trailing shape \(3,\), got shape \(2,\)",
+        ),
+        (
+            lambda: tr.rotate_about(np.zeros(3), np.eye(4), np.zeros(3)),
+            r"R: matrix must have trailing shape \(3, 3\), got shape \(4, 4\)",
+        ),
         (lambda: tr.homogeneous_matrix(s=(1, 2)), "s must be a number"),
-        (lambda: tr.apply_homogeneous(np.eye(3), np.zeros(3)), r"H must have shape"),
+        (
+            lambda: tr.apply_homogeneous(np.eye(3), np.zeros(3)),
+            r"H: homogeneous matrix must have trailing shape \(4, 4\), got shape \(3, 3\)",
+        ),
         (lambda: tr.centroid(np.zeros((0, 3))), "V >= 1"),
         (lambda: tr.centre_of_mass(np.zeros((3, 3)), [(0, 1)]), "at least 3"),
         (lambda: tr.centre_of_mass(np.eye(3), [(0, 1, 7)]), "indices"),
         (lambda: tr.centre_of_mass(np.eye(3), [(0, 1, 2)], "volume"), "kind"),
-        (lambda: tr.centre_of_mass(np.zeros((3, 3)), [(0, 1, 2)]), "zero area"),
-        (lambda: tr.translate("abc", (1, 2, 3)), "array of numbers"),
+        (
+            lambda: tr.centre_of_mass(np.zeros((3, 3)), [(0, 1, 2)]),
+            "must have a non-zero area, got a total area of 0.0",
+        ),
+        (
+            lambda: tr.translate("abc", (1, 2, 3)),
+            "points: points must be a real numeric array_like",
+        ),
     ],
 )
 def test_bad_input_is_named(call, match):
