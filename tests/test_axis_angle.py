@@ -3,11 +3,12 @@
 from __future__ import annotations
 
 import numpy as np
-from conftest import mat_error, quat_error, quaternions
+from helpers import mat_error, quaternions
 from hypothesis import given
 from hypothesis import strategies as st
 
 import rotations as rt
+from rotations.testing import assert_same_rotation
 
 axes = st.tuples(*[st.floats(-1, 1, allow_nan=False)] * 3).filter(
     lambda a: np.linalg.norm(a) > 1e-3
@@ -49,7 +50,7 @@ def test_rotation_vector_matrix(q: np.ndarray) -> None:
     R = rt.matrix_from_quaternion(q)
     r = rt.rotation_vector_from_matrix(R)
     assert mat_error(rt.matrix_from_rotation_vector(r), R) < 1e-12
-    assert quat_error(rt.quaternion_from_rotation_vector(r), q) < 1e-12
+    assert_same_rotation(rt.quaternion_from_rotation_vector(r), q, atol=1e-12)
 
 
 def test_rotation_vector_small_angles_series() -> None:

@@ -7,7 +7,7 @@ import warnings
 import numpy as np
 import pytest
 import sympy as sp
-from conftest import quat_error, quaternions
+from helpers import quaternions
 from hypothesis import given
 from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation
@@ -16,6 +16,7 @@ import rotations as rt
 from rotations import _estimation_kernels as kern
 from rotations.symbolic import estimation as se
 from rotations.symbolic.numeric import lambdify_array
+from rotations.testing import assert_same_rotation
 
 METHODS = ("svd", "davenport", "quest")
 
@@ -42,7 +43,7 @@ def test_align_vectors_matches_scipy(method):
         a, b, w, _ = problem(rng, int(rng.integers(2, 15)))
         ref = scipy_quat(Rotation.align_vectors(a, b, w)[0])
         q = rt.align_vectors(a, b, w, method=method)
-        assert quat_error(q, ref) < 1e-9
+        assert_same_rotation(q, ref, atol=1e-9)
         assert q[0] >= 0 and abs(np.linalg.norm(q) - 1) < 1e-12
 
 
@@ -77,7 +78,7 @@ def test_align_vectors_single_pair_is_scipys_shortest_arc():
             ref = scipy_quat(Rotation.align_vectors(a, b)[0])
         for shape in ((3,), (1, 3)):
             q = rt.align_vectors(a.reshape(shape), b.reshape(shape), method="quest")
-            assert quat_error(q, ref) < 1e-9
+            assert_same_rotation(q, ref, atol=1e-9)
             ah = a / np.linalg.norm(a)
             np.testing.assert_allclose(rt.rotate_vectors(q, b / np.linalg.norm(b)), ah, atol=1e-12)
 
@@ -89,7 +90,7 @@ def test_align_vectors_reflection_is_fixed():
     ref = scipy_quat(Rotation.align_vectors(a, b)[0])
     for method in METHODS:
         q = rt.align_vectors(a, b, method=method)
-        assert quat_error(q, ref) < 1e-9
+        assert_same_rotation(q, ref, atol=1e-9)
         assert np.linalg.det(rt.matrix_from_quaternion(q)) > 0
 
 
@@ -172,7 +173,7 @@ def test_mean_quaternion_matches_scipy_with_random_signs():
         w = rng.uniform(0.0, 2.0, n) if k % 3 else None
         ref = scipy_quat(Rotation.from_quat(q, scalar_first=True).mean(weights=w))
         got = rt.mean_quaternion(q, w)
-        assert quat_error(got, ref) < 1e-9
+        assert_same_rotation(got, ref, atol=1e-9)
         assert got[0] >= 0
 
 
@@ -184,7 +185,7 @@ def test_mean_quaternion_is_sign_invariant_and_the_projected_matrix_mean():
         flipped = q * rng.choice([-1.0, 1.0], size=(25, 1))
         np.testing.assert_allclose(rt.mean_quaternion(flipped), m, atol=1e-12)
     R = kern.kabsch(rt.matrix_from_quaternion(q).sum(axis=0))
-    assert quat_error(rt.quaternion_from_matrix(R), m) < 1e-9
+    assert_same_rotation(rt.quaternion_from_matrix(R), m, atol=1e-9)
 
 
 def test_mean_quaternion_of_a_batch_shape_and_one_rotation():
@@ -192,7 +193,7 @@ def test_mean_quaternion_of_a_batch_shape_and_one_rotation():
     q = rt.random_quaternion((3, 4), rng)
     np.testing.assert_allclose(rt.mean_quaternion(q), rt.mean_quaternion(q.reshape(12, 4)))
     one = rt.random_quaternion(rng=rng)
-    assert quat_error(rt.mean_quaternion(-one), one) < 1e-12
+    assert_same_rotation(rt.mean_quaternion(-one), one, atol=1e-12)
 
 
 @pytest.mark.parametrize(
@@ -276,7 +277,7 @@ def test_shortest_arc_parallel_and_antiparallel():
     k = np.argmin(np.abs(uh), axis=1)
     axis = np.cross(np.eye(3)[k], uh)
     axis /= np.linalg.norm(axis, axis=1, keepdims=True)
-    assert quat_error(q, np.concatenate([np.zeros((len(u), 1)), axis], axis=1)) < 1e-15
+    assert_same_rotation(q, np.concatenate([np.zeros((len(u), 1)), axis], axis=1), atol=1e-15)
 
 
 def test_shortest_arc_near_antiparallel_stays_accurate():
@@ -331,7 +332,7 @@ def test_swing_is_the_shortest_arc_and_twist_angle_is_recovered():
     s_in = rt.quaternion_from_axis_angle(swing_axis, rng.uniform(0, 3.0, 50))
     q = rt.quaternion_multiply(s_in, rt.quaternion_from_axis_angle(n, tau))
     swing, twist = rt.swing_twist(q, n)
-    assert quat_error(swing, s_in) < 1e-9
+    assert_same_rotation(swing, s_in, atol=1e-9)
     ang = 2 * np.arctan2(np.einsum("ni,ni->n", twist[:, 1:], n), twist[:, 0])
     np.testing.assert_allclose(ang, tau, atol=1e-9)
     arc = rt.quaternion_from_two_vectors(n, rt.rotate_vectors(q, n))

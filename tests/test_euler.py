@@ -6,13 +6,12 @@ import warnings
 
 import numpy as np
 import pytest
-from conftest import (
+from helpers import (
     ALL_SEQS,
     PROPER,
     TAIT_BRYAN,
     euler_triples,
     mat_error,
-    quat_error,
     quaternion_batch,
     quaternions,
 )
@@ -20,6 +19,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 import rotations as rt
+from rotations.testing import assert_same_rotation, rotation_error
 
 #: Bound on the rebuild error for angles within 1e-6 rad of gimbal lock: the
 #: extraction then sets the third angle to 0, which moves the rotation by at
@@ -52,7 +52,7 @@ def test_definition_of_intrinsic_and_extrinsic(seq: str) -> None:
     # extrinsic xyz == intrinsic ZYX with reversed angles
     other = seq[::-1].swapcase()
     assert mat_error(rt.matrix_from_euler(a[::-1], other), R) < 1e-15
-    assert quat_error(rt.quaternion_from_euler(a, seq), rt.quaternion_from_matrix(R)) < 1e-15
+    assert_same_rotation(rt.quaternion_from_euler(a, seq), rt.quaternion_from_matrix(R), atol=1e-15)
 
 
 @pytest.mark.parametrize("seq", ALL_SEQS)
@@ -66,8 +66,8 @@ def test_euler_round_trip_through_quaternion_and_matrix(seq: str, data: st.DataO
         a3 = rt.euler_from_matrix(rt.matrix_from_euler(a, seq), seq)
     dist = lock_distance(a[1], seq)
     bound = NEAR_LOCK_BOUND if 0 < dist < 1e-6 else 1e-12
-    assert quat_error(rt.quaternion_from_euler(a2, seq), q) < bound
-    assert quat_error(rt.quaternion_from_euler(a3, seq), q) < bound
+    assert_same_rotation(rt.quaternion_from_euler(a2, seq), q, atol=bound)
+    assert_same_rotation(rt.quaternion_from_euler(a3, seq), q, atol=bound)
     # ranges
     assert np.all(np.abs(a2[[0, 2]]) <= np.pi)
     if seq in TAIT_BRYAN:
@@ -83,7 +83,7 @@ def test_quaternion_euler_quaternion(seq: str, q: np.ndarray) -> None:
         warnings.simplefilter("ignore", rt.GimbalLockWarning)
         a = rt.euler_from_quaternion(q, seq)
     bound = NEAR_LOCK_BOUND if lock_distance(a[1], seq) < 1e-6 else 1e-12
-    assert quat_error(rt.quaternion_from_euler(a, seq), q) < bound
+    assert_same_rotation(rt.quaternion_from_euler(a, seq), q, atol=bound)
     assert mat_error(rt.matrix_from_euler(a, seq), rt.matrix_from_quaternion(q)) < 2 * bound
 
 
@@ -96,7 +96,7 @@ def test_gimbal_lock_exact(seq: str) -> None:
         out = rt.euler_from_quaternion(q, seq)
     assert len(rec) == 1  # one warning per call, not per element
     np.testing.assert_array_equal(out[:2, 2], 0.0)  # third angle set to 0
-    assert quat_error(rt.quaternion_from_euler(out, seq), q) < 1e-12
+    assert_same_rotation(rt.quaternion_from_euler(out, seq), q, atol=1e-12)
     np.testing.assert_allclose(out[2], angles[2], atol=1e-12)
     with pytest.warns(rt.GimbalLockWarning):
         rt.euler_from_matrix(rt.matrix_from_quaternion(q), seq)
@@ -111,7 +111,7 @@ def test_pitch_exactly_and_near_ninety() -> None:
             q = rt.quaternion_from_euler(a, "ZYX")
             with pytest.warns(rt.GimbalLockWarning):
                 a2 = rt.euler_from_quaternion(q, "ZYX")
-            err = quat_error(rt.quaternion_from_euler(a2, "ZYX"), q)
+            err = rotation_error(rt.quaternion_from_euler(a2, "ZYX"), q)
             assert err < (1e-12 if eps == 0 else NEAR_LOCK_BOUND)
 
 
@@ -149,7 +149,7 @@ def test_angles_beyond_two_pi() -> None:
     q = rt.quaternion_from_euler(a, "ZYX")
     out = rt.euler_from_quaternion(q, "ZYX")
     assert np.all(np.abs(out) <= np.pi)
-    assert quat_error(rt.quaternion_from_euler(out, "ZYX"), q) < 1e-12
+    assert_same_rotation(rt.quaternion_from_euler(out, "ZYX"), q, atol=1e-12)
 
 
 def test_shapes_and_empty() -> None:
@@ -170,5 +170,5 @@ def test_large_batch_with_edges() -> None:
             warnings.simplefilter("ignore", rt.GimbalLockWarning)
             a = rt.euler_from_quaternion(q, seq)
         near = lock_distance(a[:, 1], seq) < 1e-6
-        assert quat_error(rt.quaternion_from_euler(a[~near], seq), q[~near]) < 1e-12
-        assert quat_error(rt.quaternion_from_euler(a[near], seq), q[near]) < NEAR_LOCK_BOUND
+        assert_same_rotation(rt.quaternion_from_euler(a[~near], seq), q[~near], atol=1e-12)
+        assert_same_rotation(rt.quaternion_from_euler(a[near], seq), q[near], atol=NEAR_LOCK_BOUND)

@@ -3,11 +3,12 @@
 from __future__ import annotations
 
 import numpy as np
-from conftest import mat_error, quat_error, quaternion_batch, quaternions
+from helpers import mat_error, quaternion_batch, quaternions
 from hypothesis import given
 from hypothesis import strategies as st
 
 import rotations as rt
+from rotations.testing import assert_same_rotation
 
 ts = st.floats(0.0, 1.0)
 
@@ -18,8 +19,8 @@ def test_slerp_hits_ends_and_stays_unit(q0: np.ndarray, q1: np.ndarray) -> None:
     out = rt.slerp(q0, q1, t)
     assert out.shape == (4, 4)
     np.testing.assert_allclose(np.linalg.norm(out, axis=1), 1.0, atol=1e-15)
-    assert quat_error(out[0], q0) < 1e-15
-    assert quat_error(out[-1], q1) < 1e-15
+    assert_same_rotation(out[0], q0, atol=1e-15)
+    assert_same_rotation(out[-1], q1, atol=1e-15)
 
 
 @given(quaternions(), quaternions(), ts)
@@ -38,7 +39,7 @@ def test_slerp_takes_shorter_arc(q0: np.ndarray, q1: np.ndarray, t: float) -> No
     # shorter one" is not defined there and the two calls may legitimately differ.
     dot = float(rt.quaternion_normalize(q0) @ rt.quaternion_normalize(q1))
     if abs(dot) > 1e-9:
-        assert quat_error(a, b) < 1e-13
+        assert_same_rotation(a, b, atol=1e-13)
     # on the shorter arc of S^3 every point is within 90° of q0 (dot >= 0), and the
     # rotation angle travelled is t times the angle between the rotations (<= π)
     assert a @ rt.quaternion_normalize(q0) >= -1e-15
@@ -54,9 +55,9 @@ def test_slerp_nearly_equal_and_equal() -> None:
         out = rt.slerp(q0, q1, np.linspace(0, 1, 11))
         assert np.isfinite(out).all()
         np.testing.assert_allclose(np.linalg.norm(out, axis=1), 1.0, atol=1e-15)
-        assert quat_error(out[5], q0) < 1e-14 + d
+        assert_same_rotation(out[5], q0, atol=1e-14 + d)
     out = rt.slerp(q0, -q0, 0.3)
-    assert quat_error(out, q0) < 1e-15
+    assert_same_rotation(out, q0, atol=1e-15)
 
 
 def test_slerp_broadcasting() -> None:
@@ -87,8 +88,8 @@ def test_slerp_across_blocks() -> None:
 def test_nlerp_same_path_and_unit(q0: np.ndarray, q1: np.ndarray, t: float) -> None:
     out = rt.nlerp(q0, q1, t)
     np.testing.assert_allclose(np.linalg.norm(out), 1.0, atol=1e-15)
-    assert quat_error(rt.nlerp(q0, q1, 0.0), q0) < 1e-15
-    assert quat_error(rt.nlerp(q0, q1, 1.0), q1) < 1e-15
+    assert_same_rotation(rt.nlerp(q0, q1, 0.0), q0, atol=1e-15)
+    assert_same_rotation(rt.nlerp(q0, q1, 1.0), q1, atol=1e-15)
     total = rt.quaternion_angle_distance(q0, q1)
     np.testing.assert_allclose(
         rt.quaternion_angle_distance(q0, out) + rt.quaternion_angle_distance(out, q1),

@@ -7,7 +7,7 @@ import sys
 
 import numpy as np
 import pytest
-from conftest import ALL_SEQS, quaternion_batch
+from helpers import ALL_SEQS, quaternion_batch
 
 import rotations as rt
 from rotations import _jit

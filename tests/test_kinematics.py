@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from conftest import quaternions, vectors
+from helpers import quaternions, vectors
 from hypothesis import given, settings
 from hypothesis import strategies as st
 

@@ -4,10 +4,11 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from conftest import mat_error, quat_error, quaternion_batch, quaternions
+from helpers import mat_error, quaternion_batch, quaternions
 from hypothesis import given
 
 import rotations as rt
+from rotations.testing import assert_same_rotation
 
 
 def test_elementary_matrices_right_handed() -> None:
@@ -50,7 +51,7 @@ def test_quaternion_matrix_round_trips(q: np.ndarray) -> None:
     q2 = rt.quaternion_from_matrix(R)
     assert q2[0] >= 0
     assert abs(np.linalg.norm(q2) - 1) < 1e-15
-    assert quat_error(q2, q) < 1e-12
+    assert_same_rotation(q2, q, atol=1e-12)
     assert mat_error(rt.matrix_from_quaternion(q2), R) < 1e-12
 
 
@@ -67,7 +68,7 @@ def test_shepperd_exact_at_180_degrees_and_identity() -> None:
     n /= np.linalg.norm(n)
     R = 2 * np.outer(n, n) - np.eye(3)
     q = rt.quaternion_from_matrix(R)
-    assert quat_error(q, np.concatenate([[0.0], n])) < 1e-15
+    assert_same_rotation(q, np.concatenate([[0.0], n]), atol=1e-15)
 
 
 def test_quaternion_from_matrix_batch_edges() -> None:
@@ -75,7 +76,7 @@ def test_quaternion_from_matrix_batch_edges() -> None:
     R = rt.matrix_from_quaternion(q)
     q2 = rt.quaternion_from_matrix(R)
     assert (q2[:, 0] >= 0).all()
-    assert quat_error(q, q2) < 1e-12
+    assert_same_rotation(q, q2, atol=1e-12)
     assert rt.quaternion_from_matrix(R[:20].reshape(10, 2, 3, 3)).shape == (10, 2, 4)
 
 

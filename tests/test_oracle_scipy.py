@@ -7,9 +7,10 @@ import warnings
 
 import numpy as np
 import pytest
-from conftest import ALL_SEQS, TAIT_BRYAN, mat_error, quat_error, quaternion_batch
+from helpers import ALL_SEQS, TAIT_BRYAN, mat_error, quaternion_batch
 
 import rotations as rt
+from rotations.testing import assert_same_rotation, rotation_error
 
 Rotation = pytest.importorskip("scipy.spatial.transform").Rotation
 
@@ -35,17 +36,18 @@ def test_matrix_and_rotation_of_vectors() -> None:
 def test_products_and_inverse() -> None:
     P = Q[::-1].copy()
     ref = (S(P) * S(Q)).as_quat(scalar_first=True)
-    assert quat_error(rt.quaternion_multiply(P, Q), ref) < 1e-14
-    assert quat_error(rt.quaternion_inverse(Q), S(Q).inv().as_quat(scalar_first=True)) < 1e-14
+    assert_same_rotation(rt.quaternion_multiply(P, Q), ref, atol=1e-14)
+    inv = S(Q).inv().as_quat(scalar_first=True)
+    assert_same_rotation(rt.quaternion_inverse(Q), inv, atol=1e-14)
 
 
 def test_from_matrix_and_vectors() -> None:
     M = S(Q).as_matrix()
-    assert quat_error(rt.quaternion_from_matrix(M), S(Q).as_quat(scalar_first=True)) < 1e-14
+    assert_same_rotation(rt.quaternion_from_matrix(M), S(Q).as_quat(scalar_first=True), atol=1e-14)
     assert mat_error(rt.rotation_vector_from_quaternion(rt.quaternion_canonical(Q)),
                      S(rt.quaternion_canonical(Q)).as_rotvec()) < 1e-12
     r = S(Q).as_rotvec()
-    assert quat_error(rt.quaternion_from_rotation_vector(r), Q) < 1e-14
+    assert_same_rotation(rt.quaternion_from_rotation_vector(r), Q, atol=1e-14)
     assert mat_error(rt.matrix_from_rotation_vector(r), M) < 1e-14
     _, angle = rt.axis_angle_from_quaternion(Q)
     np.testing.assert_allclose(angle, S(Q).magnitude(), atol=1e-13)
@@ -64,7 +66,8 @@ def test_euler_against_scipy(seq: str) -> None:
     )
     a[:8, 1] = [np.pi / 2, -np.pi / 2, 0.0, np.pi, 1e-9, np.pi / 2 - 1e-9, 7.0, -9.0]
     ref = Rotation.from_euler(seq, a)
-    assert quat_error(rt.quaternion_from_euler(a, seq), ref.as_quat(scalar_first=True)) < 1e-14
+    ref_q = ref.as_quat(scalar_first=True)
+    assert_same_rotation(rt.quaternion_from_euler(a, seq), ref_q, atol=1e-14)
     assert mat_error(rt.matrix_from_euler(a, seq), ref.as_matrix()) < 1e-14
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # scipy's own gimbal-lock UserWarning, and ours
@@ -72,7 +75,8 @@ def test_euler_against_scipy(seq: str) -> None:
         theirs = S(Q).as_euler(seq)
         mine_m = rt.euler_from_matrix(S(Q).as_matrix(), seq)
     # rotations agree everywhere
-    assert quat_error(rt.quaternion_from_euler(mine, seq), S(Q).as_quat(scalar_first=True)) < 1e-6
+    theirs_q = S(Q).as_quat(scalar_first=True)
+    assert_same_rotation(rt.quaternion_from_euler(mine, seq), theirs_q, atol=1e-6)
     # angles agree away from lock (mod 2π)
     far = _lock_distance(theirs[:, 1], seq) > 1e-6
     d = (mine - theirs + np.pi) % (2 * np.pi) - np.pi
@@ -87,7 +91,7 @@ def test_slerp_against_scipy() -> None:
     q0, q1 = Q[3], Q[100]
     t = np.linspace(0, 1, 33)
     ref = Slerp([0, 1], S(np.stack([q0, q1])))(t).as_quat(scalar_first=True)
-    assert quat_error(rt.slerp(q0, q1, t), ref) < 1e-14
+    assert_same_rotation(rt.slerp(q0, q1, t), ref, atol=1e-14)
 
 
 def test_worst_round_trip_error(capsys: pytest.CaptureFixture[str]) -> None:
@@ -101,14 +105,14 @@ def test_worst_round_trip_error(capsys: pytest.CaptureFixture[str]) -> None:
     qn = q / np.linalg.norm(q, axis=1, keepdims=True)
     M = rt.matrix_from_quaternion(q)
     errs: dict[str, float] = {}
-    errs["q->M->q"] = quat_error(rt.quaternion_from_matrix(M), qn)
+    errs["q->M->q"] = rotation_error(rt.quaternion_from_matrix(M), qn)
     errs["M->q->M"] = mat_error(rt.matrix_from_quaternion(rt.quaternion_from_matrix(M)), M)
     ax, an = rt.axis_angle_from_quaternion(q)
-    errs["q->axis-angle->q"] = quat_error(rt.quaternion_from_axis_angle(ax, an), qn)
+    errs["q->axis-angle->q"] = rotation_error(rt.quaternion_from_axis_angle(ax, an), qn)
     ax, an = rt.axis_angle_from_matrix(M)
     errs["M->axis-angle->M"] = mat_error(rt.matrix_from_axis_angle(ax, an), M)
     r = rt.rotation_vector_from_quaternion(q)
-    errs["q->rotvec->q"] = quat_error(rt.quaternion_from_rotation_vector(r), qn)
+    errs["q->rotvec->q"] = rotation_error(rt.quaternion_from_rotation_vector(r), qn)
     rm = rt.rotation_vector_from_matrix(M)
     errs["M->rotvec->M"] = mat_error(rt.matrix_from_rotation_vector(rm), M)
     for seq in ALL_SEQS:
@@ -118,7 +122,8 @@ def test_worst_round_trip_error(capsys: pytest.CaptureFixture[str]) -> None:
             em = rt.euler_from_matrix(M, seq)
         dist = _lock_distance(e[:, 1], seq)
         keep = (dist > 1e-6) | (dist < 1e-14)  # away from lock, or exactly at it
-        errs[f"q->euler {seq}->q"] = quat_error(rt.quaternion_from_euler(e[keep], seq), qn[keep])
+        back = rt.quaternion_from_euler(e[keep], seq)
+        errs[f"q->euler {seq}->q"] = rotation_error(back, qn[keep])
         keep = (_lock_distance(em[:, 1], seq) > 1e-6) | (_lock_distance(em[:, 1], seq) < 1e-14)
         errs[f"M->euler {seq}->M"] = mat_error(rt.matrix_from_euler(em[keep], seq), M[keep])
     # Euler -> q -> Euler as rotations, angles beyond 2π and exact lock included

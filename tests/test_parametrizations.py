@@ -8,9 +8,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from conftest import quat_error
 
 import rotations as rt
+from rotations.testing import assert_same_rotation
 
 Rotation = pytest.importorskip("scipy.spatial.transform").Rotation
 
@@ -51,7 +51,7 @@ def test_quaternion_from_mrp_matches_scipy_from_mrp_inside_and_in_the_shadow_set
     assert (np.linalg.norm(p, axis=1) > 1).sum() > N // 4  # the shadow set is exercised
     ours = rt.quaternion_from_mrp(p)
     theirs = Rotation.from_mrp(p).as_quat()[:, [3, 0, 1, 2]]
-    assert quat_error(ours, theirs) < 1e-14
+    assert_same_rotation(ours, theirs, atol=1e-14)
     assert (ours[:, 0] >= 0).all()  # the canonical representative
     np.testing.assert_allclose(np.linalg.norm(ours, axis=1), 1.0, atol=1e-15)
 
@@ -68,7 +68,7 @@ def test_mrp_round_trip_and_shape() -> None:
     assert p.shape == (2, 3, 4, 3)
     back = rt.quaternion_from_mrp(p)
     assert back.shape == q.shape
-    assert quat_error(back.reshape(-1, 4), q.reshape(-1, 4)) < 1e-15
+    assert_same_rotation(back.reshape(-1, 4), q.reshape(-1, 4), atol=1e-15)
     np.testing.assert_allclose(
         back, rt.quaternion_canonical(rt.quaternion_normalize(q)), atol=1e-15
     )
@@ -84,7 +84,7 @@ def test_shadow_is_the_same_rotation_from_minus_q() -> None:
     # the shadow is p = v / (1 + w) evaluated at -q
     np.testing.assert_allclose(shadow, -q[:, 1:] / (1 - q[:, 0])[:, None], rtol=1e-12)
     assert (np.linalg.norm(shadow, axis=1) >= 1 - 1e-15).all()
-    assert quat_error(rt.quaternion_from_mrp(shadow), q) < 1e-15
+    assert_same_rotation(rt.quaternion_from_mrp(shadow), q, atol=1e-15)
     np.testing.assert_allclose(rt.mrp_shadow(shadow), p, rtol=1e-14, atol=1e-16)  # an involution
 
 
@@ -110,7 +110,7 @@ def test_mrp_at_the_half_turn_is_on_the_unit_sphere_with_a_fixed_sign() -> None:
     np.testing.assert_array_equal(p_plus, p_minus)  # q and -q: one answer even at w = 0
     np.testing.assert_allclose(np.linalg.norm(p_plus, axis=1), 1.0, atol=1e-15)
     np.testing.assert_allclose(rt.mrp_shadow(p_plus), -p_plus, atol=1e-15)
-    assert quat_error(rt.quaternion_from_mrp(p_plus), q) < 1e-15
+    assert_same_rotation(rt.quaternion_from_mrp(p_plus), q, atol=1e-15)
 
 
 def test_quaternion_from_huge_mrp_is_near_the_identity_without_overflow() -> None:

@@ -4,10 +4,11 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from conftest import edge_quaternions, quat_error, quaternion_batch, quaternions, vectors
+from helpers import edge_quaternions, quaternion_batch, quaternions, vectors
 from hypothesis import given
 
 import rotations as rt
+from rotations.testing import assert_same_rotation
 
 I = np.array([0.0, 1, 0, 0])  # noqa: E741
 J = np.array([0.0, 0, 1, 0])
@@ -177,14 +178,14 @@ def test_axis_angle_round_trip(q: np.ndarray) -> None:
     axis, angle = rt.axis_angle_from_quaternion(q)
     assert 0.0 <= angle <= np.pi
     np.testing.assert_allclose(np.linalg.norm(axis), 1.0, rtol=1e-15)
-    assert quat_error(rt.quaternion_from_axis_angle(axis, angle), q) < 1e-12
+    assert_same_rotation(rt.quaternion_from_axis_angle(axis, angle), q, atol=1e-12)
 
 
 @given(quaternions())
 def test_rotation_vector_round_trip(q: np.ndarray) -> None:
     r = rt.rotation_vector_from_quaternion(q)
     assert np.linalg.norm(r) <= np.pi + 1e-15
-    assert quat_error(rt.quaternion_from_rotation_vector(r), q) < 1e-12
+    assert_same_rotation(rt.quaternion_from_rotation_vector(r), q, atol=1e-12)
     np.testing.assert_allclose(rt.rotation_vector_from_quaternion(-q), r, atol=1e-12)
 
 

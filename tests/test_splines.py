@@ -4,10 +4,11 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from conftest import quat_error, random_quaternions
+from helpers import random_quaternions
 
 import rotations as rt
 from rotations import splines as spl
+from rotations.testing import assert_same_rotation, rotation_error
 
 
 def _keys(n: int = 6, seed: int = 0) -> np.ndarray:
@@ -52,7 +53,7 @@ def test_slerp_no_flip_agrees_or_goes_long_way() -> None:
     got = spl.slerp_no_flip(q0, q1, t)
     ref = rt.slerp(q0, q1, t)
     same = np.einsum("ij,ij->i", q0, q1) >= 0
-    assert quat_error(got[same], ref[same]) < 1e-12
+    assert_same_rotation(got[same], ref[same], atol=1e-12)
     # without the flip the whole turn is 2π − θ (θ the short angle), so halfway it is π − θ/2
     theta = rt.quaternion_angle_distance(q0[~same], q1[~same])
     half = spl.slerp_no_flip(q0[~same], q1[~same], 0.5)
@@ -78,13 +79,13 @@ def test_make_continuous() -> None:
 def test_curves_interpolate_keys(curve) -> None:
     keys = _keys(7)
     out = curve(keys, np.arange(7.0))
-    assert quat_error(out, keys) < 1e-13
+    assert_same_rotation(out, keys, atol=1e-13)
     u = np.linspace(0, 6, 301)
     np.testing.assert_allclose(np.linalg.norm(curve(keys, u), axis=1), 1.0, atol=1e-14)
     assert curve(keys, np.zeros((2, 3))).shape == (2, 3, 4)
     # the sign of a keyframe does not change the curve (as rotations)
     flipped = keys * np.array([1, -1, 1, -1, -1, 1, -1.0])[:, None]
-    assert quat_error(curve(flipped, u), curve(keys, u)) < 1e-12
+    assert_same_rotation(curve(flipped, u), curve(keys, u), atol=1e-12)
 
 
 def test_piecewise_slerp_constant_speed_and_jumps() -> None:
@@ -111,7 +112,7 @@ def test_squad_angular_velocity_continuous() -> None:
 def test_squad_two_keys_is_slerp() -> None:
     keys = _keys(2, seed=7)
     u = np.linspace(0, 1, 21)
-    assert quat_error(spl.squad_spline(keys, u), rt.slerp(keys[0], keys[1], u)) < 1e-12
+    assert_same_rotation(spl.squad_spline(keys, u), rt.slerp(keys[0], keys[1], u), atol=1e-12)
 
 
 def test_control_points_ends_and_symmetry() -> None:
@@ -181,10 +182,10 @@ def test_log_is_half_rotation_vector_and_power_adds() -> None:
     )
     a, b = rng.uniform(-2, 2, 200), rng.uniform(-2, 2, 200)
     lhs = rt.quaternion_multiply(rt.quaternion_power(q, a), rt.quaternion_power(q, b))
-    assert quat_error(lhs, rt.quaternion_power(q, a + b)) < 1e-12
+    assert_same_rotation(lhs, rt.quaternion_power(q, a + b), atol=1e-12)
     # q^t is slerp from the identity for t beyond [0, 1] as well (for w >= 0)
     t = rng.uniform(-1, 2, 200)
-    assert quat_error(rt.quaternion_power(q, t), rt.slerp([1.0, 0, 0, 0], q, t)) < 1e-12
+    assert_same_rotation(rt.quaternion_power(q, t), rt.slerp([1.0, 0, 0, 0], q, t), atol=1e-12)
     with pytest.raises(ValueError, match="finite"):
         rt.quaternion_power(q[0], np.nan)
 
@@ -212,12 +213,12 @@ def test_two_keys() -> None:
     u = np.linspace(0, 1, 41)
     ref = rt.slerp(keys[0], keys[1], u)
     for curve in [*INTERPOLATING, spl.cumulative_bspline]:
-        assert quat_error(curve(keys, u), ref) < 1e-12, curve.__name__
+        assert rotation_error(curve(keys, u), ref) < 1e-12, curve.__name__
     # with repeated ends the B-spline runs from q0 r^(1/6) to q0 r^(5/6): neither key
     r = rt.quaternion_multiply(rt.quaternion_conjugate(keys[0]), keys[1])
     rep = spl.cumulative_bspline(keys, [0.0, 1.0], ends="repeat")
     want = rt.quaternion_multiply(keys[0], rt.quaternion_power(r, [1 / 6, 5 / 6]))
-    assert quat_error(rep, want) < 1e-12
+    assert_same_rotation(rep, want, atol=1e-12)
 
 
 @pytest.mark.parametrize("times", [None, TIMES])
@@ -320,7 +321,7 @@ def test_de_casteljau_on_a_great_circle_is_slerp() -> None:
     ends = _walk(2, seed=28)
     control = rt.slerp(ends[0], ends[1], np.linspace(0, 1, 4))
     h = np.linspace(0, 1, 21)
-    assert quat_error(spl.de_casteljau(control, h), rt.slerp(ends[0], ends[1], h)) < 1e-12
+    assert_same_rotation(spl.de_casteljau(control, h), rt.slerp(ends[0], ends[1], h), atol=1e-12)
 
 
 @pytest.mark.parametrize(

@@ -25,6 +25,7 @@ import sympy as sp
 import rotations as rt
 from rotations import models
 from rotations import symbolic as rs
+from rotations.testing import assert_agrees
 
 __all__ = [
     "METHODS",
@@ -285,12 +286,15 @@ def numeric_agreement(
     Returns
     -------
     CheckResult
-        Passed if the largest difference is below 1e-12.
+        Passed if the largest difference is at most 1e-12; the evidence of a failure is
+        :func:`rotations.testing.assert_agrees`'s message, which names the worst point.
     """
-    f = rs.lambdify_array(sp.Matrix(expr).doit(), symbols)
-    x = np.random.default_rng(seed).uniform(-scale, scale, (n, len(symbols)))
-    err = float(np.abs(f(x) - reference(x)).max())
-    return CheckResult(err < 1e-12, f"max error {_e(err)} over {n} {what}", NUMERIC)
+    try:
+        res = assert_agrees(sp.Matrix(expr).doit(), list(symbols), reference, n, 1e-12,
+                            seed=seed, scale=scale)  # fmt: skip
+    except AssertionError as exc:
+        return CheckResult(False, f"{what}: {exc}", NUMERIC)
+    return CheckResult(True, f"max error {_e(res.max_error)} over {n} {what}", NUMERIC)
 
 
 def atom_count(mass_kg: float, molar_mass_g: float, atoms_per_unit: int) -> float:

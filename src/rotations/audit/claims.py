@@ -34,6 +34,7 @@ from rotations import symbolic as rs
 
 from . import checks as ck
 from .checks import CheckResult
+from .labels import chapters, sections
 
 __all__ = [
     "BOOK_SECTIONS",
@@ -50,134 +51,12 @@ __all__ = [
 KINDS = ("equation", "table", "fact", "definition", "history", "unfinished")
 #: Verdicts a claim can be expected to earn.
 VERDICTS = ("confirmed", "corrected", "incomplete")
-#: The book's chapter labels (top label of each chapter file).
-CHAPTERS = {
-    "ch-objects": "01_objects",
-    "ch-transformations": "02_transformations",
-    "ch-rotation-matrices": "03_rotation_matrices",
-    "ch-euler-angles": "04_euler_angles",
-    "ch-gimbal-lock": "05_gimbal_lock",
-    "ch-interpolation-problem": "06_interpolation_problem",
-    "ch-axis-angle": "07_axis_angle",
-    "ch-quaternion-algebra": "08_quaternion_algebra",
-    "ch-rotating-quaternions": "09_rotating_with_quaternions",
-    "ch-slerp": "10_slerp",
-    "ch-conventions": "11_conventions",
-    "ch-splines": "13_splines",
-    "ch-audit": "16_audit",
-    "ch-comparison": "17_comparison",
-    "ch-verdict": "18_verdict",
-}
+#: The book's chapter labels (top label of each chapter file) -> notebook stem, read from the
+#: notebooks (:mod:`.labels`), never copied by hand.
+CHAPTERS = chapters()
 #: The book's labelled sections (the ``(sec-...)=`` label above each ``##`` heading of a chapter),
-#: with the chapter each belongs to. Labels are global across the book.
-BOOK_SECTIONS = {
-    "sec-objects-vertices": "ch-objects",
-    "sec-objects-edges-faces": "ch-objects",
-    "sec-objects-euler": "ch-objects",
-    "sec-objects-detail": "ch-objects",
-    "sec-transformations-vertices": "ch-transformations",
-    "sec-transformations-translation": "ch-transformations",
-    "sec-transformations-scale": "ch-transformations",
-    "sec-transformations-rotation": "ch-transformations",
-    "sec-transformations-order": "ch-transformations",
-    "sec-transformations-homogeneous": "ch-transformations",
-    "sec-transformations-pivot": "ch-transformations",
-    "sec-world-object-axes": "ch-rotation-matrices",
-    "sec-rotating-points": "ch-rotation-matrices",
-    "sec-elementary-rotations": "ch-rotation-matrices",
-    "sec-so3": "ch-rotation-matrices",
-    "sec-composition-order": "ch-rotation-matrices",
-    "sec-euler-aircraft": "ch-euler-angles",
-    "sec-euler-elementary": "ch-euler-angles",
-    "sec-euler-zyx": "ch-euler-angles",
-    "sec-euler-intrinsic-extrinsic": "ch-euler-angles",
-    "sec-euler-sequences": "ch-euler-angles",
-    "sec-euler-not-vector": "ch-euler-angles",
-    "sec-gimbal-algebra": "ch-gimbal-lock",
-    "sec-gimbal-jacobian": "ch-gimbal-lock",
-    "sec-gimbal-middle": "ch-gimbal-lock",
-    "sec-gimbal-rig": "ch-gimbal-lock",
-    "sec-gimbal-recovery": "ch-gimbal-lock",
-    "sec-gimbal-every-sequence": "ch-gimbal-lock",
-    "sec-gimbal-mechanical": "ch-gimbal-lock",
-    "sec-gimbal-apollo": "ch-gimbal-lock",
-    "sec-interp-keyframes": "ch-interpolation-problem",
-    "sec-interp-euler-lerp": "ch-interpolation-problem",
-    "sec-interp-matrix-lerp": "ch-interpolation-problem",
-    "sec-interp-nose": "ch-interpolation-problem",
-    "sec-interp-speed": "ch-interpolation-problem",
-    "sec-interp-sequence": "ch-interpolation-problem",
-    "sec-interp-requirements": "ch-interpolation-problem",
-    "sec-axis-euler-theorem": "ch-axis-angle",
-    "sec-axis-rodrigues": "ch-axis-angle",
-    "sec-axis-rotation-vector": "ch-axis-angle",
-    "sec-axis-conditioning": "ch-axis-angle",
-    "sec-axis-composition": "ch-axis-angle",
-    "sec-quat-standard-form": "ch-quaternion-algebra",
-    "sec-quat-scalars": "ch-quaternion-algebra",
-    "sec-quat-basis-products": "ch-quaternion-algebra",
-    "sec-quat-associativity": "ch-quaternion-algebra",
-    "sec-quat-noncommutative": "ch-quaternion-algebra",
-    "sec-quat-product": "ch-quaternion-algebra",
-    "sec-quat-conjugate": "ch-quaternion-algebra",
-    "sec-quat-norm-product": "ch-quaternion-algebra",
-    "sec-quat-unit-sphere": "ch-quaternion-algebra",
-    "sec-rotq-pure": "ch-rotating-quaternions",
-    "sec-rotq-one-product": "ch-rotating-quaternions",
-    "sec-rotq-half-angle": "ch-rotating-quaternions",
-    "sec-rotq-rodrigues": "ch-rotating-quaternions",
-    "sec-rotq-double-cover": "ch-rotating-quaternions",
-    "sec-rotq-matrix": "ch-rotating-quaternions",
-    "sec-rotq-from-matrix": "ch-rotating-quaternions",
-    "sec-rotq-compose": "ch-rotating-quaternions",
-    "sec-slerp-sphere": "ch-slerp",
-    "sec-slerp-derivation": "ch-slerp",
-    "sec-slerp-power": "ch-slerp",
-    "sec-slerp-shorter-arc": "ch-slerp",
-    "sec-slerp-constant-speed": "ch-slerp",
-    "sec-slerp-nlerp": "ch-slerp",
-    "sec-slerp-small-angle": "ch-slerp",
-    "sec-slerp-three-ways": "ch-slerp",
-    "sec-slerp-keyframes": "ch-slerp",
-    "sec-conv-products": "ch-conventions",
-    "sec-conv-storage": "ch-conventions",
-    "sec-conv-active-passive": "ch-conventions",
-    "sec-conv-euler": "ch-conventions",
-    "sec-conv-libraries": "ch-conventions",
-    "sec-conv-probe": "ch-conventions",
-    "sec-splines-log": "ch-splines",
-    "sec-splines-corners": "ch-splines",
-    "sec-splines-squad": "ch-splines",
-    "sec-splines-times": "ch-splines",
-    "sec-splines-bezier": "ch-splines",
-    "sec-splines-bspline": "ch-splines",
-    "sec-splines-two-keys": "ch-splines",
-    "sec-splines-continuity": "ch-splines",
-    "sec-splines-smoothness": "ch-splines",
-    "sec-splines-summary": "ch-splines",
-    "sec-audit-method": "ch-audit",
-    "sec-audit-summary": "ch-audit",
-    "sec-audit-title": "ch-audit",
-    "sec-audit-part1": "ch-audit",
-    "sec-audit-part2": "ch-audit",
-    "sec-audit-part3": "ch-audit",
-    "sec-audit-corrections": "ch-audit",
-    "sec-audit-completions": "ch-audit",
-    "sec-audit-closing": "ch-audit",
-    "sec-comparison-machine": "ch-comparison",
-    "sec-comparison-storage": "ch-comparison",
-    "sec-comparison-counts": "ch-comparison",
-    "sec-comparison-timing": "ch-comparison",
-    "sec-comparison-drift": "ch-comparison",
-    "sec-comparison-interpolation": "ch-comparison",
-    "sec-comparison-singularities": "ch-comparison",
-    "sec-comparison-practice": "ch-comparison",
-    "sec-comparison-summary": "ch-comparison",
-    "sec-verdict-run": "ch-verdict",
-    "sec-verdict-table": "ch-verdict",
-    "sec-verdict-answer": "ch-verdict",
-    "sec-verdict-rotors": "ch-verdict",
-}
+#: with the chapter each belongs to, read from the notebooks. Labels are global across the book.
+BOOK_SECTIONS = sections()
 #: The essay's sections, numbered as in its table of contents ("0" is the title question).
 SECTIONS = {
     "0": "Title and research question",
@@ -629,7 +508,7 @@ _add("1.2.2-c", "fact",
      "sec-transformations-scale", ck.uniform_scale_proportions)
 _add("1.2.3-a", "definition",
      "A rotation moves the vertices so that the object turns while its shape stays the same.",
-     ("sec-transformations-rotation", "sec-so3"), lambda: ck.shape_preserving_maps(False),
+     ("sec-transformations-rotation", "sec-matrices-so3"), lambda: ck.shape_preserving_maps(False),
      "corrected",
      "Keeping the shape (all distances) is not enough: a mirror keeps it too. A rotation keeps "
      "distances *and* handedness, $R^{\\mathsf T}R = I$ with $\\det R = +1$.",
@@ -670,7 +549,7 @@ _add("1.2.3-f", "unfinished",
 _add("2.1-a", "fact",
      "Every transformation of an object is recorded by the final positions of the object's "
      "three axes.",
-     ("sec-transformations-homogeneous", "sec-rotating-points"),
+     ("sec-transformations-homogeneous", "sec-matrices-rotating-points"),
      lambda: ck.axis_images_determine(True),
      "corrected",
      "Only linear maps (rotations, scalings, shears) are fixed by the images of the axes; a "
@@ -678,29 +557,30 @@ _add("2.1-a", "fact",
      lambda: ck.axis_images_determine(False))
 _add("2.1-b", "fact",
      "Each transformed axis direction is a unit vector.",
-     "sec-so3", ck.rotation_columns_unit,
+     "sec-matrices-so3", ck.rotation_columns_unit,
      correction="True of rotations, whose columns are orthonormal; a scaling changes the "
      "lengths.")
 _add("2.1-c", "definition",
      "World axes belong to the scene; object axes belong to the object, may be turned relative "
      "to the world, and that difference is what a transformation records.",
-     "sec-world-object-axes", lambda: ck.source(("foley1996",), "world and object coordinates"),
+     "sec-matrices-world-object-axes",
+     lambda: ck.source(("foley1996",), "world and object coordinates"),
      cites=("foley1996",))
 _add("2.1-d", "equation",
      "In the identity orientation the axes are $(1,0,0)$, $(0,1,0)$, $(0,0,1)$: mutually "
      "perpendicular and coinciding with the world's.",
-     "sec-world-object-axes", lambda: ck.identity_axes(ESSAY_BASIS))
+     "sec-matrices-world-object-axes", lambda: ck.identity_axes(ESSAY_BASIS))
 _add("2.2-a", "equation",
      "A point is rotated by scaling each rotated object axis by the matching coordinate and "
      "adding the three vectors.",
-     "sec-rotating-points", ck.column_combination_numeric)
+     "sec-matrices-rotating-points", ck.column_combination_numeric)
 _add("2.2.1-a", "equation",
      "With the axes as the columns of $M$, the rotated point is $M\\mathbf{p} = M_1 p_x + M_2 p_y "
      "+ M_3 p_z$, the same as the sum above.",
-     "sec-rotating-points", ck.column_combination_identity)
+     "sec-matrices-rotating-points", ck.column_combination_identity)
 _add("2.2.1-b", "equation",
      "The untransformed axes, written as a matrix, give the identity $I$.",
-     "sec-rotating-points", ck.identity_matrix_check)
+     "sec-matrices-rotating-points", ck.identity_matrix_check)
 _add("2.3.1-a", "fact",
      "Aircraft and ships display yaw, pitch and roll on their instruments so the crew can judge "
      "the attitude of the vehicle.",
@@ -724,25 +604,25 @@ _add("2.3.1-c", "fact",
      "found by star sightings.")
 _add("2.3.2-a", "equation",
      "Under $R_x(\\theta)$ the x axis does not move: the first column is $(1, 0, 0)$.",
-     "sec-elementary-rotations",
+     "sec-matrices-elementary",
      lambda: ck.matrix_identity(ESSAY_RX_X, rs.basis_images("x")[0], "components",
                                 against="derived image of x"))
 _add("2.3.2-b", "equation",
      "The y axis moves on the unit circle of the y-z plane to $(0, \\cos\\theta, \\sin\\theta)$.",
-     "sec-elementary-rotations",
+     "sec-matrices-elementary",
      lambda: ck.matrix_identity(ESSAY_RX_Y, rs.basis_images("x")[1], "components",
                                 against="derived image of y"))
 _add("2.3.2-c", "equation",
      "The z axis starts a quarter turn further round: $(0, \\cos(\\theta + \\pi/2), "
      "\\sin(\\theta + \\pi/2)) = (0, -\\sin\\theta, \\cos\\theta)$.",
-     "sec-elementary-rotations",
+     "sec-matrices-elementary",
      lambda: ck.both(ck.matrix_identity(ESSAY_RX_Z_SHIFTED, rs.basis_images("x")[2],
                                         "components", against="derived image of z"),
                      ck.matrix_identity(ESSAY_RX_Z, ESSAY_RX_Z_SHIFTED, "components",
                                         against="the shifted form")))
 _add("2.3.2-d", "equation",
      "Assembling the three columns gives the matrix $R_x(\\theta)$.",
-     "sec-elementary-rotations",
+     "sec-matrices-elementary",
      lambda: ck.both(ck.matrix_identity(ESSAY_RX, rs.elementary_matrix("x"),
                                         against="rs.elementary_matrix"),
                      ck.numeric_agreement(ESSAY_RX, (THETA,),
@@ -751,7 +631,7 @@ _add("2.3.2-d", "equation",
                      method=ck.SYMPY))
 _add("2.3.2-e", "equation",
      "The same construction about y gives the matrix $R_y(\\theta)$.",
-     "sec-elementary-rotations",
+     "sec-matrices-elementary",
      lambda: ck.both(ck.matrix_identity(ESSAY_RY, rs.elementary_matrix("y"),
                                         against="rs.elementary_matrix"),
                      ck.numeric_agreement(ESSAY_RY, (THETA,),
@@ -760,7 +640,7 @@ _add("2.3.2-e", "equation",
                      method=ck.SYMPY))
 _add("2.3.2-f", "equation",
      "The same construction about z gives the matrix $R_z(\\theta)$.",
-     "sec-elementary-rotations",
+     "sec-matrices-elementary",
      lambda: ck.both(ck.matrix_identity(ESSAY_RZ, rs.elementary_matrix("z"),
                                         against="rs.elementary_matrix"),
                      ck.numeric_agreement(ESSAY_RZ, (THETA,),
@@ -771,7 +651,7 @@ _add("2.3.2-g", "fact",
      "For y and z the construction is the same except for the plane of rotation, spanned by "
      "the two remaining axes.",
 
-     "sec-elementary-rotations", lambda: ck.plane_order_construction(ESSAY_RY, THETA),
+     "sec-matrices-elementary", lambda: ck.plane_order_construction(ESSAY_RY, THETA),
      correction="The plane must be taken in cyclic order, (z, x) for $R_y$; in the order (x, z) "
      "the recipe gives $R_y(-\\theta)$. The essay's $R_y$ is the right one.")
 _add("2.3.3-a", "definition",
@@ -804,7 +684,8 @@ _add("2.3.3-d", "fact",
 _add("2.3.3-e", "fact",
      "Matrix products do not commute, so turning about A then B can differ from B then A, and "
      "the order of the three factors matters.",
-     ("sec-composition-order", "sec-euler-intrinsic-extrinsic"), ck.rotations_do_not_commute)
+     ("sec-matrices-composition-order", "sec-euler-intrinsic-extrinsic"),
+     ck.rotations_do_not_commute)
 _add("2.3.3-f", "definition",
      "The order used throughout, z then y then x, is the Tait-Bryan sequence ZYX.",
      ("sec-euler-sequences", "sec-conv-euler"), lambda: ck.sequence_name(ESSAY_ZYX),

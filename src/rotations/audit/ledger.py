@@ -575,14 +575,14 @@ BOOK_CLAIMS: tuple[BookClaim, ...] = (
     ),
     _B(
         "ch-rotation-matrices",
-        "sec-so3",
+        "sec-matrices-so3",
         "Every product of elementary rotations is orthogonal with determinant $+1$.",
         "np.abs(np.linalg.det(mats) - 1).max()",
         _so3,
     ),
     _B(
         "ch-rotation-matrices",
-        "sec-composition-order",
+        "sec-matrices-composition-order",
         "$R_z(\\alpha)$ and $R_x(\\beta)$ commute exactly when $\\alpha \\equiv "
         "0$, $\\beta \\equiv 0$, or "
         "both are half turns.",

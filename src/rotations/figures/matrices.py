@@ -112,3 +112,12 @@ def order_scene(first: tuple[str, float], second: tuple[str, float], n_frames: i
         poses[side] = np.concatenate([quats, np.broadcast_to(offsets[side], (n_frames, 3))], axis=1)
     scene.animate(poses, fps=16)
     return scene
+
+
+def order_render_figure(image):
+    """A frame of :func:`order_scene` rendered off screen (RGB array) as a figure without axes."""
+    fig = new_figure(6.4, 3.6)
+    ax = fig.add_subplot()
+    ax.imshow(image)
+    ax.set_axis_off()
+    return fig

@@ -12,10 +12,10 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .. import elementary_matrix, quaternion_from_matrix
+from ..affine import centre_of_mass, rotate_about, scale, translate
 from ..animation import animate_figure
 from ..models import Mesh, aircraft, cube, to_pyvista
 from ..scenes import Scene
-from ..transforms import centre_of_mass, rotate_about, scale, translate
 from ._style import new_figure
 
 BLUE, ORANGE, GREY = "#4c72b0", "#dd8452", "0.6"
