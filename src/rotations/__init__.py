@@ -1,6 +1,7 @@
 """Vectorised, validated 3D rotations: quaternions, matrices, Euler angles, axis-angle.
 
-Conventions (fixed throughout):
+Conventions (fixed throughout; stated once, as data, in :mod:`rotations.conventions`, which
+the conventions card is generated from and ``tests/test_conventions.py`` checks):
 
 * right-handed axes, radians;
 * active rotations of column vectors, ``p' = R @ p``;
@@ -16,8 +17,9 @@ and returns float64 arrays.  Bad input raises :class:`ValueError`.
 Each batch operation is one compiled loop (numba, see ``rotations._jit``); a single
 quaternion, vector or Euler triple given as a float64 array takes a shorter path to the same
 formula.  Conversions *to* a quaternion (``quaternion_from_*``) return the canonical one of
-``±q`` (``w >= 0``; for ``w == 0`` the first non-zero component positive); the algebra
-(products, inverses, normalisation, slerp) keeps the algebraic sign.
+``±q`` (:data:`rotations.conventions.CANONICAL_SIGN`: ``w > 0``; at ``w == 0`` ``w`` is
+``+0.0`` and the first non-zero of ``x, y, z`` positive); the algebra (products, inverses,
+normalisation, slerp) keeps the algebraic sign.
 
 Importing this package imports numpy and numba (with llvmlite; when scipy is installed,
 numba also loads parts of it: its version check and scipy.linalg's LAPACK bindings).  It

@@ -30,14 +30,16 @@ def quaternion_from_two_vectors(a: ArrayLike, b: ArrayLike) -> F64:
     """Smallest rotation taking the direction of ``a`` to the direction of ``b`` (shortest arc).
 
     Convention: active rotation, ``rotate_vectors(q, a)`` is parallel to ``b``; scalar-first
-    Hamilton quaternion with ``w >= 0``. The rotation turns about ``a × b`` by the angle between
-    the vectors, computed as ``w = |â + b̂| / 2`` with the vector part of length ``|â − b̂| / 2``,
-    which stays accurate near parallel and antiparallel input.
+    Hamilton quaternion, the canonical one of ``±q`` (:func:`quaternion_canonical`: ``w > 0``,
+    or for a half turn ``w = 0`` and the first non-zero of ``x, y, z`` positive). The rotation
+    turns about ``a × b`` by the angle between the vectors, computed as ``w = |â + b̂| / 2``
+    with the vector part of length ``|â − b̂| / 2``, which stays accurate near parallel and
+    antiparallel input.
 
     For antiparallel vectors every axis perpendicular to ``a`` gives a smallest rotation (a half
     turn); when ``|â × b̂| <= 1e-15`` and ``â · b̂ < 0`` the one returned is about ``eₖ × â``
     with ``k`` the index of the smallest ``|âₖ|``, the axis scipy's ``align_vectors`` picks for a
-    single pair (and the identity when ``â · b̂ > 0``).
+    single pair, its sign made canonical (and the identity when ``â · b̂ > 0``).
 
     Parameters
     ----------
@@ -63,7 +65,7 @@ def quaternion_from_two_vectors(a: ArrayLike, b: ArrayLike) -> F64:
     shape, (af, bf) = broadcast_flat([(aa, 1, "a"), (ba, 1, "b")])
     u = K.normalize(af, "a", "direction vector")
     v = K.normalize(bf, "b", "direction vector")
-    return E.shortest_arc(u, v).reshape((*shape, 4))
+    return quaternion_canonical(E.shortest_arc(u, v)).reshape((*shape, 4))
 
 
 def _weights(weights: ArrayLike | None, n: int) -> F64:

@@ -225,10 +225,12 @@ def quaternion_inverse(q: ArrayLike) -> F64:
     return out.reshape(qa.shape)
 
 def quaternion_canonical(q: ArrayLike) -> F64:
-    """Representative of ``{q, -q}`` with ``w >= 0``.
+    """The canonical representative of ``{q, -q}``: ``w > 0``, or at ``w == 0`` see below.
 
-    Convention: scalar-first ``(w, x, y, z)``.  When ``w == 0`` (180°
-    rotations) the first non-zero component is made positive, so the result is
+    Convention: scalar-first ``(w, x, y, z)``; the rule is
+    :data:`rotations.conventions.CANONICAL_SIGN`, the same as the compiled conversions':
+    ``w > 0``; when ``w == 0`` (180° rotations) ``w`` is returned as ``+0.0`` (never
+    ``-0.0``) and the first non-zero of ``x, y, z`` is made positive, so the result is
     unique.  The norm is kept (combine with :func:`quaternion_normalize`).
 
     Parameters
@@ -245,7 +247,7 @@ def quaternion_canonical(q: ArrayLike) -> F64:
     for i in (2, 1, 0):
         lead = np.where(s[..., i] != 0, s[..., i], lead)
     lead = np.where(lead < 0, -1.0, 1.0)
-    return qa * lead[..., None]
+    return qa * lead[..., None] + 0.0  # + 0.0 turns a -0.0 into +0.0, as the kernels do
 
 
 def rotate_vectors(q: ArrayLike, v: ArrayLike) -> F64:
