@@ -159,7 +159,7 @@ def assert_agrees(
 
     Parameters
     ----------
-    expr : sympy expression or Matrix
+    expr : sympy.Expr or sympy.MatrixBase
         The derivation (e.g. from :mod:`rotations.symbolic`).
     symbols : sequence of sympy.Symbol, or sequence of sequences of them
         Its free symbols. A flat sequence is one argument: the points are an array of shape
@@ -173,7 +173,7 @@ def assert_agrees(
         Number of points (at least 1).
     tol : float
         Largest allowed error per point; the check is ``error <= tol``.
-    points : array, tuple of arrays, or callable, optional
+    points : ndarray, tuple of ndarray, or callable, optional
         The points: given directly (``n`` rows each), or ``points(rng, n)`` drawn from
         ``numpy.random.default_rng(seed)``. Default: uniform in ``[-scale, scale]``.
     seed : int
