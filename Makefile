@@ -52,7 +52,9 @@ book: html
 
 # --- the tests: each stage stops the run and names itself when it fails ----------------------
 test: setup system-test
-	@tools/stage.sh "lint: ruff check" $(VENV)/bin/ruff check .
+	@# The chapters' code cells are linted too, at their own line numbers (tools/lint_chapters.py).
+	@tools/stage.sh "lint: ruff check, and the chapters' code" \
+		sh -c '$(VENV)/bin/ruff check . && $(PY) tools/lint_chapters.py'
 	@tools/stage.sh "package tests: pytest tests" $(PY) -m pytest -q tests -m "not notebooks and not browser"
 	@tools/stage.sh "notebooks: every chapter from a fresh kernel" $(PY) -m pytest -q tests -m notebooks
 	@tools/stage.sh "strict book build: -W -n --keep-going" $(MAKE) --no-print-directory html
