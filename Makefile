@@ -8,6 +8,9 @@ JB     := $(VENV)/bin/jupyter-book
 STAMP  := $(VENV)/.rotbook-installed
 HTML   := _build/html
 JOBS   ?= $(shell nproc 2>/dev/null || echo 2)
+# The modules whose docstring Examples `make test` runs (__init__.py and the private modules
+# that define every public function; tests/test_docstrings.py checks that none lives elsewhere).
+DOCTESTS := $(wildcard src/rotations/_*.py)
 
 # Off-screen VTK through EGL; no display is needed. The book build marks its kernels so that
 # scenes and players rely on the site's shared scripts instead of inlining them.
@@ -55,7 +58,8 @@ test: setup system-test
 	@# The chapters' code cells are linted too, at their own line numbers (tools/lint_chapters.py).
 	@tools/stage.sh "lint: ruff check, and the chapters' code" \
 		sh -c '$(VENV)/bin/ruff check . && $(PY) tools/lint_chapters.py'
-	@tools/stage.sh "package tests: pytest tests" $(PY) -m pytest -q tests -m "not notebooks and not browser"
+	@tools/stage.sh "package tests: pytest tests, and the docstrings' examples" \
+		$(PY) -m pytest -q tests $(DOCTESTS) --doctest-modules -m "not notebooks and not browser"
 	@tools/stage.sh "notebooks: every chapter from a fresh kernel" $(PY) -m pytest -q tests -m notebooks
 	@tools/stage.sh "strict book build: -W -n --keep-going" $(MAKE) --no-print-directory html
 	@# Two browsers at once (pytest-xdist, from the lock): the stage waits on pages more than it computes.

@@ -55,6 +55,18 @@ def quaternion_from_two_vectors(a: ArrayLike, b: ArrayLike) -> F64:
     ------
     ValueError
         For a zero vector, NaN/inf, a wrong trailing shape or non-broadcastable leading shapes.
+
+    See Also
+    --------
+    align_vectors : The best rotation for several pairs.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+    >>> q = rt.quaternion_from_two_vectors([1.0, 0.0, 0.0], [0.0, 2.0, 0.0])
+    >>> np.round(q, 6)                       # a quarter turn about z; lengths do not matter
+    array([0.707107, 0.      , 0.      , 0.707107])
     """
     from . import _estimation_kernels as E
 
@@ -145,6 +157,25 @@ def align_vectors(
         ``s₂ + det(B)/|det(B)| s₃ <= 1e-10 s₁`` for the singular values ``s`` of ``B``. Scipy
         1.17 only warns ("Optimal rotation is not uniquely or poorly defined") in the first
         cases and returns one of the optima.
+
+    See Also
+    --------
+    quaternion_from_two_vectors : The exact answer for a single pair of vectors.
+
+    References
+    ----------
+    Kabsch, W. (1976). A solution for the best rotation to relate two sets of vectors. Acta
+    Crystallographica A32, 922-923.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+    >>> q = rt.random_quaternion(rng=0)
+    >>> b = np.eye(3)                  # three directions seen in the source frame
+    >>> a = rt.rotate_vectors(q, b)    # the same directions in the target frame
+    >>> bool(rt.quaternion_angle_distance(rt.align_vectors(a, b), q) < 1e-12)
+    True
     """
     from . import _estimation_kernels as E
 

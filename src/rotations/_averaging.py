@@ -75,6 +75,27 @@ def mean_quaternion(q: ArrayLike, weights: ArrayLike | None = None) -> F64:
         Empty input, a zero quaternion, NaN/inf, wrong shapes, negative or all-zero weights, or
         a mean that is not unique (the two largest eigenvalues of ``M`` within ``1e-10`` of the
         largest, e.g. two rotations a half turn apart).
+
+    See Also
+    --------
+    geodesic_mean_quaternion : The mean of the angles themselves (Karcher mean).
+
+    References
+    ----------
+    Markley, F. L., Cheng, Y., Crassidis, J. L., Oshman, Y. (2007). Averaging quaternions. Journal
+    of Guidance, Control, and Dynamics 30(4), 1193-1197.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+
+    The sign of each quaternion does not matter (``q`` and ``-q`` are one rotation):
+
+    >>> p, q = rt.random_quaternion(2, rng=1)
+    >>> m = rt.mean_quaternion([p, -q])
+    >>> bool(rt.quaternion_angle_distance(m, rt.mean_quaternion([p, q])) < 1e-12)
+    True
     """
     from . import _estimation_kernels as E
 
@@ -121,6 +142,22 @@ def geodesic_mean_quaternion(
     ValueError
         As :func:`mean_quaternion`, or if the iteration has not converged after ``max_iter``
         steps.
+
+    See Also
+    --------
+    mean_quaternion : The chordal mean, in closed form.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+
+    Two rotations about one axis average to the turn halfway between them:
+
+    >>> qs = [rt.quaternion_from_euler([a, 0.0, 0.0], "ZYX") for a in (0.2, 1.0)]
+    >>> q = rt.geodesic_mean_quaternion(qs)
+    >>> bool(np.allclose(q, rt.quaternion_from_euler([0.6, 0.0, 0.0], "ZYX")))
+    True
     """
     unit, w = _set(q, weights)
     m = mean_quaternion(unit, w)

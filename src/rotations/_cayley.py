@@ -73,6 +73,27 @@ def matrix_from_cayley(S: ArrayLike, *, rtol: float = SKEW_RTOL) -> F64:
     ------
     ValueError
         NaN/inf, wrong trailing shape, or a matrix that is not skew-symmetric within ``rtol``.
+
+    See Also
+    --------
+    cayley_from_matrix : The inverse map.
+    hat : The skew-symmetric matrix of a vector.
+
+    References
+    ----------
+    Shuster, M. D. (1993). A survey of attitude representations. The Journal of the Astronautical
+    Sciences 41(4), 439-517.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+
+    The skew matrix of ``tan(θ/2) n`` gives the turn by ``θ`` about ``n``:
+
+    >>> R = rt.matrix_from_cayley(rt.hat([0.0, 0.0, np.tan(np.pi / 4)]))
+    >>> bool(np.allclose(R, rt.elementary_matrix("z", np.pi / 2)))
+    True
     """
     Sa = as_float_array(S, "S", (3, 3), "skew-symmetric matrix")
     flat = Sa.reshape(-1, 3, 3)
@@ -126,6 +147,26 @@ def cayley_from_matrix(R: ArrayLike, *, validate: bool = True, atol: float = ROT
         NaN/inf, wrong trailing shape, a matrix that is not a rotation (with ``validate``), or a
         half turn: ``1 + trace R`` at most ``rotations.CAYLEY_TRACE_TOL``, where ``R + I`` is
         singular (the message gives the trace that came and where).
+
+    See Also
+    --------
+    matrix_from_cayley : The inverse map.
+
+    References
+    ----------
+    Shuster, M. D. (1993). A survey of attitude representations. The Journal of the Astronautical
+    Sciences 41(4), 439-517.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+    >>> R = rt.elementary_matrix("z", 0.5)
+    >>> S = rt.cayley_from_matrix(R)
+    >>> round(float(S[1, 0]), 6), round(float(np.tan(0.25)), 6)   # tan(θ/2) about z
+    (0.255342, 0.255342)
+    >>> bool(np.allclose(rt.matrix_from_cayley(S), R))
+    True
     """
     Ra = as_float_array(R, "R", (3, 3), "rotation matrix")
     flat = Ra.reshape(-1, 3, 3)

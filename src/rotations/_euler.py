@@ -98,6 +98,22 @@ def quaternion_from_euler(angles: ArrayLike, seq: str) -> F64:
     ------
     ValueError
         Malformed sequence, NaN/inf, wrong trailing shape.
+
+    See Also
+    --------
+    euler_from_quaternion : The inverse map.
+    matrix_from_euler : The same as a matrix.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+    >>> q = rt.quaternion_from_euler([np.pi / 2, 0.0, 0.0], "ZYX")   # yaw a quarter turn
+    >>> np.round(q, 6)
+    array([0.707107, 0.      , 0.      , 0.707107])
+    >>> R = rt.matrix_from_euler([np.pi / 2, 0.0, 0.0], "ZYX")
+    >>> bool(np.allclose(rt.matrix_from_quaternion(q), R))
+    True
     """
     to_q, _ = _plan(seq)
     if is_vector(angles, 3):
@@ -129,6 +145,28 @@ def matrix_from_euler(angles: ArrayLike, seq: str) -> F64:
     Returns
     -------
     R : ndarray, shape (..., 3, 3)
+
+    See Also
+    --------
+    euler_from_matrix : The inverse map.
+    elementary_matrix : The three factors.
+    quaternion_from_euler : The same as a quaternion.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+
+    Intrinsic ``"ZYX"`` is ``Rz(yaw) @ Ry(pitch) @ Rx(roll)``, the same as extrinsic
+    ``"xyz"`` with the angles reversed:
+
+    >>> yaw, pitch, roll = 0.4, 0.2, -0.3
+    >>> R = rt.matrix_from_euler([yaw, pitch, roll], "ZYX")
+    >>> Rz, Ry, Rx = (rt.elementary_matrix(a, t) for a, t in zip("zyx", (yaw, pitch, roll)))
+    >>> bool(np.allclose(R, Rz @ Ry @ Rx))
+    True
+    >>> bool(np.allclose(R, rt.matrix_from_euler([roll, pitch, yaw], "xyz")))
+    True
     """
     to_q, _ = _plan(seq)
     a = _angles(angles, finite=False)
@@ -182,6 +220,26 @@ def euler_from_quaternion(q: ArrayLike, seq: str, *, lock_tol: float = LOCK_TOL)
     -----
     GimbalLockWarning
         Once per call if any rotation is at or near gimbal lock.
+
+    See Also
+    --------
+    quaternion_from_euler : The inverse map.
+    euler_from_matrix : The same from a matrix.
+
+    References
+    ----------
+    Bernardes, E., Viollet, S. (2022). Quaternion to Euler angles conversion: a direct, general and
+    computationally efficient method. PLoS ONE 17(11), e0276302.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+    >>> q = rt.quaternion_from_euler([0.1, 0.2, 0.3], "xyz")
+    >>> np.round(rt.euler_from_quaternion(q, "xyz"), 12)
+    array([0.1, 0.2, 0.3])
+    >>> np.round(rt.euler_from_quaternion(q, "ZYX"), 12)   # extrinsic xyz is intrinsic ZYX reversed
+    array([0.3, 0.2, 0.1])
     """
     _, from_q = _plan(seq)
     qa = _quat(q, finite=False)
@@ -229,6 +287,28 @@ def euler_from_matrix(
     -----
     GimbalLockWarning
         Once per call if any rotation is at or near gimbal lock.
+
+    See Also
+    --------
+    matrix_from_euler : The inverse map.
+    euler_from_quaternion : The same from a quaternion.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+
+    Intrinsic ``"ZYX"`` angles (yaw, pitch, roll) come back from their matrix:
+
+    >>> R = rt.matrix_from_euler([0.4, 0.2, -0.3], "ZYX")
+    >>> np.round(rt.euler_from_matrix(R, "ZYX"), 12)
+    array([ 0.4,  0.2, -0.3])
+
+    The pitch is returned in ``[-π/2, π/2]``, so the twin triple gives the same angles:
+
+    >>> twin = rt.matrix_from_euler([0.4 + np.pi, np.pi - 0.2, -0.3 + np.pi], "ZYX")
+    >>> np.round(rt.euler_from_matrix(twin, "ZYX"), 12)
+    array([ 0.4,  0.2, -0.3])
     """
     _, from_q = _plan(seq)
     Ra = _mat(R, finite=False)

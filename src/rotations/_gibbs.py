@@ -45,6 +45,27 @@ def gibbs_from_quaternion(q: ArrayLike) -> F64:
         Zero quaternion, NaN/inf, wrong trailing shape, or a half turn: ``|w|`` of the unit
         quaternion at most ``rotations.GIBBS_W_TOL``, where ``g`` is infinite (the message gives the
         ``w`` that came and where).
+
+    See Also
+    --------
+    quaternion_from_gibbs : The inverse map.
+    mrp_from_quaternion : Modified Rodrigues parameters, tan(θ/4) n.
+
+    References
+    ----------
+    Shuster, M. D. (1993). A survey of attitude representations. The Journal of the Astronautical
+    Sciences 41(4), 439-517.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+
+    A quarter turn about z has the Gibbs vector ``tan(π/4) z``:
+
+    >>> q = rt.quaternion_from_euler([np.pi / 2, 0.0, 0.0], "ZYX")
+    >>> np.round(rt.gibbs_from_quaternion(q), 12)
+    array([0., 0., 1.])
     """
     qa = as_float_array(q, "q", (4,), "quaternion")
     u = K.normalize(qa.reshape(-1, 4), "q")
@@ -81,6 +102,17 @@ def quaternion_from_gibbs(g: ArrayLike) -> F64:
     ------
     ValueError
         NaN/inf (a half turn has no finite Gibbs vector) or wrong trailing shape.
+
+    See Also
+    --------
+    gibbs_from_quaternion : The inverse map.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+    >>> np.round(rt.quaternion_from_gibbs([0.0, 0.0, 1.0]), 6)   # a quarter turn about z
+    array([0.707107, 0.      , 0.      , 0.707107])
     """
     ga = as_float_array(g, "g", (3,), "Gibbs vector")
     flat = ga.reshape(-1, 3)

@@ -63,12 +63,39 @@ def slerp(q0: ArrayLike, q1: ArrayLike, t: ArrayLike) -> F64:
     q : ndarray, shape (..., 4)
         Unit quaternions.
 
+    See Also
+    --------
+    nlerp : The same path, cheaper, not at constant speed.
+    quaternion_power : ``slerp(q0, q1, t) = q0 (q0⁻¹ q1)^t``.
+
     Notes
     -----
     The angle ``Ω`` between ``q̂0`` and ``σq̂1`` (``σ = ±1``, the sign of ``q̂0·q̂1``) is
     computed from the chord, ``Ω = 2 atan2(|q̂0 - σq̂1|, |q̂0 + σq̂1|)``, which stays accurate
     when ``q0 ≈ q1``; for ``Ω = 0`` the weights tend to ``1 - t`` and ``t``. The result
     keeps the algebraic sign of ``q̂0`` at ``t = 0`` (it is not made canonical).
+
+    References
+    ----------
+    Shoemake, K. (1985). Animating rotation with quaternion curves. SIGGRAPH '85, 245-254.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+
+    Slerp turns at constant speed: a quarter of the way is a quarter of the angle.
+
+    >>> q0 = rt.identity_quaternion()
+    >>> q1 = rt.quaternion_from_euler([2.0, 0.0, 0.0], "ZYX")
+    >>> q = rt.slerp(q0, q1, [0.0, 0.25, 1.0])
+    >>> np.round(rt.quaternion_angle_distance(q0, q), 12)
+    array([0. , 0.5, 2. ])
+
+    It takes the shorter arc, whichever sign ``q1`` has:
+
+    >>> bool(np.allclose(rt.slerp(q0, -q1, 0.25), q[1]))
+    True
     """
     shape, (af, bf, tf) = _ends(q0, q1, t)
     out, bad = K.slerp_rows(af, bf, tf, np.empty((math.prod(shape), 4)))
@@ -99,6 +126,25 @@ def nlerp(q0: ArrayLike, q1: ArrayLike, t: ArrayLike) -> F64:
     ------
     ValueError
         If the blend is the zero quaternion (only for ``t`` outside ``[0, 1]``).
+
+    See Also
+    --------
+    slerp : The same arc at constant speed.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+
+    Nlerp follows slerp's arc and meets it at the ends and the midpoint:
+
+    >>> q0 = rt.identity_quaternion()
+    >>> q1 = rt.quaternion_from_euler([2.0, 0.0, 0.0], "ZYX")
+    >>> bool(np.allclose(rt.nlerp(q0, q1, 0.5), rt.slerp(q0, q1, 0.5)))
+    True
+    >>> angle = rt.quaternion_angle_distance(q0, rt.nlerp(q0, q1, 0.25))
+    >>> bool(angle < 0.5)        # behind slerp's 0.25 · 2.0 before the midpoint
+    True
     """
     shape, (af, bf, tf) = _ends(q0, q1, t)
     out, bad, kind = K.nlerp_rows(af, bf, tf, np.empty((math.prod(shape), 4)))
@@ -130,6 +176,23 @@ def matrix_lerp(R0: ArrayLike, R1: ArrayLike, t: ArrayLike) -> F64:
     Returns
     -------
     R : ndarray, shape (..., 3, 3)
+
+    See Also
+    --------
+    slerp : Interpolation that stays on the rotations.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+
+    Halfway between the identity and a half turn the blend is not a rotation at all:
+
+    >>> M = rt.matrix_lerp(np.eye(3), rt.elementary_matrix("z", np.pi), 0.5)
+    >>> bool(np.allclose(M, np.diag([0.0, 0.0, 1.0])))
+    True
+    >>> rt.is_rotation_matrix(M)
+    array(False)
     """
     A = _mat(R0, "R0")
     B = _mat(R1, "R1")
@@ -160,6 +223,25 @@ def euler_lerp(a0: ArrayLike, a1: ArrayLike, t: ArrayLike, seq: str | None = Non
     -------
     angles : ndarray, shape (..., 3)
         Or, with ``seq``, matrices of shape ``(..., 3, 3)``.
+
+    See Also
+    --------
+    slerp : Interpolation along the shortest arc.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+    >>> a0, a1 = np.array([0.0, 0.0, 0.0]), np.array([1.0, 0.5, 0.0])
+    >>> rt.euler_lerp(a0, a1, [0.0, 0.5, 1.0])
+    array([[0.  , 0.  , 0.  ],
+           [0.5 , 0.25, 0.  ],
+           [1.  , 0.5 , 0.  ]])
+
+    With ``seq`` it returns the matrices of the interpolated angles:
+
+    >>> rt.euler_lerp(a0, a1, [0.0, 0.5, 1.0], "ZYX").shape
+    (3, 3, 3)
     """
     A = _angles(a0)
     B = _angles(a1)

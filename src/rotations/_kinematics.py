@@ -129,6 +129,24 @@ def integrate_angular_velocity(
     ValueError
         Unknown ``method`` or ``frame``, ``omega`` not of shape (n, 3) or not finite, ``dt`` not
         a positive finite number, ``q0`` not a non-zero finite 4-vector.
+
+    See Also
+    --------
+    quaternion_rate_from_angular_velocity : The rate the methods integrate.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+
+    Four steps of 0.25 s at a quarter turn per second about z make a quarter turn:
+
+    >>> omega = np.tile([0.0, 0.0, np.pi / 2], (4, 1))
+    >>> q = rt.integrate_angular_velocity(rt.identity_quaternion(), omega, 0.25)
+    >>> q.shape
+    (4, 4)
+    >>> bool(np.allclose(rt.rotate_vectors(q[-1], [1.0, 0.0, 0.0]), [0.0, 1.0, 0.0]))
+    True
     """
     code = check_method(method)
     sign = check_frame(frame)
@@ -170,6 +188,23 @@ def quaternion_rate_from_angular_velocity(
     Returns
     -------
     ndarray, shape (..., 4)
+
+    See Also
+    --------
+    angular_velocity_from_quaternion_rate : The inverse map.
+    integrate_angular_velocity : Attitudes from angular velocities over time.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+
+    At the identity, turning at 2 rad/s about z moves ``q`` along ``(0, 0, 0, 1)``
+    (``q̇ = q ⊗ (0, ω) / 2``):
+
+    >>> qdot = rt.quaternion_rate_from_angular_velocity(rt.identity_quaternion(), [0.0, 0.0, 2.0])
+    >>> bool(np.allclose(qdot, [0.0, 0.0, 0.0, 1.0]))
+    True
     """
     s = check_frame(frame)
     qa = as_float_array(q, "q", (4,), "quaternion")
@@ -197,6 +232,19 @@ def angular_velocity_from_quaternion_rate(
     Returns
     -------
     ndarray, shape (..., 3)
+
+    See Also
+    --------
+    quaternion_rate_from_angular_velocity : The inverse map.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+    >>> q = rt.quaternion_from_euler([0.3, -0.2, 1.0], "ZYX")
+    >>> qdot = rt.quaternion_rate_from_angular_velocity(q, [0.1, 0.2, 0.3])
+    >>> np.round(rt.angular_velocity_from_quaternion_rate(q, qdot), 12)
+    array([0.1, 0.2, 0.3])
     """
     s = check_frame(frame)
     qa = as_float_array(q, "q", (4,), "quaternion")
@@ -240,6 +288,28 @@ def angular_velocity_from_euler_rates(
     Returns
     -------
     ndarray, shape (..., 3)
+
+    See Also
+    --------
+    angular_velocity_from_quaternion_rate : The same for a quaternion's rate.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+
+    Turning the yaw of ZYX angles at 0.5 rad/s, at zero pitch and roll, is a turn about z:
+
+    >>> rt.angular_velocity_from_euler_rates([0.0, 0.0, 0.0], [0.5, 0.0, 0.0], "ZYX")
+    array([0. , 0. , 0.5])
+
+    At a pitch of 90° the yaw and roll rates act about the same body axis (gimbal lock):
+
+    >>> locked = [0.0, np.pi / 2, 0.0]
+    >>> w_yaw = rt.angular_velocity_from_euler_rates(locked, [1.0, 0.0, 0.0], "ZYX")
+    >>> w_roll = rt.angular_velocity_from_euler_rates(locked, [0.0, 0.0, -1.0], "ZYX")
+    >>> bool(np.allclose(w_yaw, w_roll))
+    True
     """
     s = check_frame(frame)
     axes, intrinsic = parse_seq(seq)

@@ -70,6 +70,21 @@ def identity_matrix(shape: int | tuple[int, ...] = ()) -> F64:
     ValueError
         If ``shape`` is not a non-negative int or a tuple of them (a float, bool or string
         count is refused, not rounded or read).
+
+    See Also
+    --------
+    identity_quaternion : The identity as a quaternion.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+    >>> rt.identity_matrix()
+    array([[1., 0., 0.],
+           [0., 1., 0.],
+           [0., 0., 1.]])
+    >>> rt.identity_matrix(5).shape
+    (5, 3, 3)
     """
     lead = parse_count(shape, "shape")
     return np.broadcast_to(np.eye(3), (*lead, 3, 3)).copy()
@@ -91,6 +106,26 @@ def elementary_matrix(axis: str, angle: ArrayLike) -> F64:
     Returns
     -------
     R : ndarray, shape (..., 3, 3)
+
+    See Also
+    --------
+    matrix_from_euler : Products of three of them.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+
+    A quarter turn about z takes x to y (active rotation of column vectors):
+
+    >>> R = rt.elementary_matrix("z", np.pi / 2)
+    >>> np.round(R @ [1.0, 0.0, 0.0], 12)
+    array([0., 1., 0.])
+
+    Angles broadcast:
+
+    >>> rt.elementary_matrix("x", [0.0, 0.1, 0.2]).shape
+    (3, 3, 3)
     """
     i = parse_axis(axis)
     th = _scalar(angle, "angle", "angle")
@@ -125,6 +160,26 @@ def matrix_from_quaternion(q: ArrayLike) -> F64:
     ------
     ValueError
         Zero quaternion, NaN/inf, wrong trailing shape.
+
+    See Also
+    --------
+    quaternion_from_matrix : The inverse map.
+    rotate_vectors : Rotating vectors without forming the matrix.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+
+    ``q`` and ``-q`` give the same matrix:
+
+    >>> q = np.array([np.cos(np.pi / 4), 0.0, 0.0, np.sin(np.pi / 4)])   # a quarter turn about z
+    >>> np.round(rt.matrix_from_quaternion(q), 12)
+    array([[ 0., -1.,  0.],
+           [ 1.,  0.,  0.],
+           [ 0.,  0.,  1.]])
+    >>> bool(np.allclose(rt.matrix_from_quaternion(-q), rt.matrix_from_quaternion(q)))
+    True
     """
     if is_vector(q, 4):
         out = np.empty((3, 3))
@@ -209,6 +264,29 @@ def nearest_rotation_matrix(R: ArrayLike) -> F64:
     ------
     ValueError
         NaN/inf, wrong trailing shape, or rank below 2 (no unique nearest rotation).
+
+    See Also
+    --------
+    is_rotation_matrix : Whether a matrix already is one.
+
+    References
+    ----------
+    Higham, N. J. (1986). Computing the polar decomposition - with applications. SIAM Journal on
+    Scientific and Statistical Computing 7(4), 1160-1174.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+
+    A rotation that has drifted is repaired, and a rotation is its own nearest one:
+
+    >>> R = rt.elementary_matrix("x", 0.7)
+    >>> drifted = R + 1e-4 * np.random.default_rng(0).normal(size=(3, 3))
+    >>> bool(rt.is_rotation_matrix(rt.nearest_rotation_matrix(drifted), atol=1e-12))
+    True
+    >>> bool(np.allclose(rt.nearest_rotation_matrix(R), R))
+    True
     """
     Ra = _mat(R)
     if Ra.size == 0:
@@ -240,6 +318,22 @@ def is_rotation_matrix(R: ArrayLike, atol: float = ROTATION_ATOL) -> NDArray[np.
     Returns
     -------
     ok : ndarray of bool, shape (...)
+
+    See Also
+    --------
+    nearest_rotation_matrix : The rotation closest to any matrix.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+
+    A reflection is orthogonal but not a rotation (its determinant is -1):
+
+    >>> rt.is_rotation_matrix(rt.elementary_matrix("y", 0.3))
+    array(True)
+    >>> rt.is_rotation_matrix(np.stack([np.eye(3), np.diag([1.0, 1.0, -1.0])]))
+    array([ True, False])
     """
     Ra = _mat(R)
     flat = Ra.reshape(-1, 3, 3)
@@ -290,6 +384,28 @@ def quaternion_from_matrix(
         NaN/inf, wrong trailing shape, or (with ``validate`` and not
         ``nearest``) a matrix that is not a rotation within ``atol``:
         reflections, scalings and shears are rejected.
+
+    See Also
+    --------
+    matrix_from_quaternion : The inverse map.
+    nearest_rotation_matrix : Repairing a matrix that has drifted.
+
+    References
+    ----------
+    Shepperd, S. W. (1978). Quaternion from rotation matrix. Journal of Guidance and Control 1(3),
+    223-224.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+
+    The result is canonical (``w >= 0``), and a half turn (``w = 0``) is no special case:
+
+    >>> np.round(rt.quaternion_from_matrix(rt.elementary_matrix("z", np.pi / 2)), 6)
+    array([0.707107, 0.      , 0.      , 0.707107])
+    >>> np.round(rt.quaternion_from_matrix(np.diag([1.0, -1.0, -1.0])), 12)
+    array([0., 1., 0., 0.])
     """
     Ra = _mat(R, finite=nearest)
     if nearest:

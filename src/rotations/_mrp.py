@@ -46,6 +46,29 @@ def mrp_from_quaternion(q: ArrayLike) -> F64:
     ------
     ValueError
         Zero quaternion, NaN/inf, wrong trailing shape.
+
+    See Also
+    --------
+    quaternion_from_mrp : The inverse map.
+    mrp_shadow : The other MRP of a rotation.
+
+    References
+    ----------
+    Shuster, M. D. (1993). A survey of attitude representations. The Journal of the Astronautical
+    Sciences 41(4), 439-517.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+
+    A half turn about x has MRP ``tan(π/4) x``, on the unit sphere:
+
+    >>> rt.mrp_from_quaternion([0.0, 1.0, 0.0, 0.0])
+    array([1., 0., 0.])
+    >>> q = rt.quaternion_from_euler([0.0, 0.0, 1.2], "ZYX")   # a turn by 1.2 about x
+    >>> round(float(rt.mrp_from_quaternion(q)[0]), 12) == round(float(np.tan(1.2 / 4)), 12)
+    True
     """
     qa = as_float_array(q, "q", (4,), "quaternion")
     u = quaternion_canonical(quaternion_normalize(qa.reshape(-1, 4)))
@@ -76,6 +99,20 @@ def quaternion_from_mrp(p: ArrayLike) -> F64:
     ------
     ValueError
         NaN/inf or wrong trailing shape.
+
+    See Also
+    --------
+    mrp_from_quaternion : The inverse map.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+    >>> rt.quaternion_from_mrp([1.0, 0.0, 0.0])   # a half turn about x
+    array([0., 1., 0., 0.])
+    >>> bool(np.allclose(rt.quaternion_from_mrp([0.0, 0.0, np.tan(np.pi / 8)]),
+    ...                  rt.quaternion_from_euler([np.pi / 2, 0.0, 0.0], "ZYX")))
+    True
     """
     pa = as_float_array(p, "p", (3,), "MRP vector")
     flat = pa.reshape(-1, 3)
@@ -113,6 +150,25 @@ def mrp_shadow(p: ArrayLike) -> F64:
     ValueError
         NaN/inf, wrong trailing shape, or ``p = 0`` (the identity, whose shadow is at
         infinity), or a ``p`` so small that its shadow overflows.
+
+    See Also
+    --------
+    mrp_from_quaternion : The MRP of the canonical quaternion.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+
+    The shadow is the MRP of ``-q``: the same rotation.
+
+    >>> p = rt.mrp_from_quaternion(rt.quaternion_from_euler([0.0, 0.0, 1.2], "ZYX"))
+    >>> s = rt.mrp_shadow(p)
+    >>> bool(np.allclose(s, -p / (p @ p)))
+    True
+    >>> q_s, q_p = rt.quaternion_from_mrp(s), rt.quaternion_from_mrp(p)
+    >>> bool(rt.quaternion_angle_distance(q_s, q_p) < 1e-12)
+    True
     """
     pa = as_float_array(p, "p", (3,), "MRP vector")
     flat = pa.reshape(-1, 3)

@@ -112,6 +112,19 @@ def identity_quaternion(shape: int | tuple[int, ...] = ()) -> F64:
     ValueError
         If ``shape`` is not a non-negative int or a tuple of them (a float, bool or string
         count is refused, not rounded or read).
+
+    See Also
+    --------
+    identity_matrix : The identity as a matrix.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+    >>> rt.identity_quaternion()
+    array([1., 0., 0., 0.])
+    >>> rt.identity_quaternion((2, 3)).shape
+    (2, 3, 4)
     """
     lead = parse_count(shape, "shape")
     out = np.zeros((*lead, 4))
@@ -143,6 +156,23 @@ def quaternion_multiply(p: ArrayLike, q: ArrayLike) -> F64:
     ValueError
         Wrong trailing shape, NaN/inf (or a product overflowing to inf), or
         non-broadcastable leading shapes.
+
+    See Also
+    --------
+    compose_quaternions : The product of any number.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+
+    Hamilton's rules ``ij = k`` and ``ji = -k`` (scalar first):
+
+    >>> i, j = np.array([0.0, 1.0, 0.0, 0.0]), np.array([0.0, 0.0, 1.0, 0.0])
+    >>> rt.quaternion_multiply(i, j)
+    array([0., 0., 0., 1.])
+    >>> rt.quaternion_multiply(j, i)
+    array([ 0.,  0.,  0., -1.])
     """
     if is_vector(p, 4) and is_vector(q, 4):
         out = np.empty(4)
@@ -173,6 +203,22 @@ def compose_quaternions(*qs: ArrayLike) -> F64:
     -------
     q : ndarray, shape (..., 4)
         The normalised product.
+
+    See Also
+    --------
+    quaternion_multiply : The product of two.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+
+    A turn about x, then about y, then about z (the last factor acts first):
+
+    >>> qx, qy, qz = (rt.quaternion_from_euler([a, 0.0, 0.0], "ZYX") for a in (0.1, 0.2, 0.3))
+    >>> q = rt.compose_quaternions(qz, qy, qx)
+    >>> bool(np.allclose(q, rt.quaternion_multiply(qz, rt.quaternion_multiply(qy, qx))))
+    True
     """
     if not qs:
         raise ValueError("compose_quaternions needs at least one quaternion, got none")
@@ -195,6 +241,17 @@ def quaternion_conjugate(q: ArrayLike) -> F64:
     Returns
     -------
     q_conj : ndarray, shape (..., 4)
+
+    See Also
+    --------
+    quaternion_inverse : ``conj(q) / |q|²``, the same for unit quaternions.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+    >>> rt.quaternion_conjugate([1.0, 2.0, 3.0, 4.0])
+    array([ 1., -2., -3., -4.])
     """
     qa = _quat(q)
     return qa * np.array([1.0, -1.0, -1.0, -1.0])
@@ -212,6 +269,13 @@ def quaternion_norm(q: ArrayLike) -> F64:
     -------
     norm : ndarray, shape (...)
         Computed without overflow or underflow for finite input.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+    >>> rt.quaternion_norm([[1.0, 2.0, 2.0, 4.0], [0.0, 0.0, 3.0, 4.0]])
+    array([5., 5.])
     """
     qa = _quat(q)
     scale = np.abs(qa).max(axis=-1, initial=0.0)
@@ -239,6 +303,13 @@ def quaternion_normalize(q: ArrayLike) -> F64:
     ------
     ValueError
         For a zero quaternion, NaN/inf, or a wrong trailing shape.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+    >>> rt.quaternion_normalize([1.0, 2.0, 2.0, 4.0])
+    array([0.2, 0.4, 0.4, 0.8])
     """
     qa = _quat(q, finite=False)
     flat = _rows(qa, 1)
@@ -266,6 +337,18 @@ def quaternion_inverse(q: ArrayLike) -> F64:
     ------
     ValueError
         For a zero quaternion, NaN/inf, or a wrong trailing shape.
+
+    See Also
+    --------
+    quaternion_conjugate : The inverse of a unit quaternion.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+    >>> q = np.array([1.0, 2.0, 3.0, 4.0])
+    >>> bool(np.allclose(rt.quaternion_multiply(q, rt.quaternion_inverse(q)), [1.0, 0.0, 0.0, 0.0]))
+    True
     """
     qa = _quat(q, finite=False)
     flat = _rows(qa, 1)
@@ -288,6 +371,13 @@ def quaternion_canonical(q: ArrayLike) -> F64:
     Returns
     -------
     q_canon : ndarray, shape (..., 4)
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+    >>> rt.quaternion_canonical([-0.5, 0.5, -0.5, 0.5])
+    array([ 0.5, -0.5,  0.5, -0.5])
     """
     qa = _quat(q)
     s = np.sign(qa)
@@ -322,6 +412,22 @@ def rotate_vectors(q: ArrayLike, v: ArrayLike) -> F64:
     ValueError
         Wrong trailing shapes, NaN/inf (or a result overflowing to inf), zero
         quaternion, or non-broadcastable leading shapes.
+
+    See Also
+    --------
+    matrix_from_quaternion : The matrix of the same rotation.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+
+    A quarter turn about z takes x to y; one quaternion rotates many vectors:
+
+    >>> q = rt.quaternion_from_euler([np.pi / 2, 0.0, 0.0], "ZYX")
+    >>> np.round(rt.rotate_vectors(q, [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]), 12)
+    array([[ 0.,  1.,  0.],
+           [-1.,  0.,  0.]])
     """
     if is_vector(q, 4) and is_vector(v, 3):
         out = np.empty(3)
@@ -491,6 +597,18 @@ def quaternion_angle_distance(p: ArrayLike, q: ArrayLike) -> F64:
     angle : ndarray, shape (...)
         In ``[0, π]``, computed as ``4 atan2(|p̂ - σq̂|, |p̂ + σq̂|)`` with
         ``σ = sign(p̂·q̂)``, accurate also for tiny angles.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+
+    The distance ignores the sign of either quaternion:
+
+    >>> p = rt.identity_quaternion()
+    >>> q = rt.quaternion_from_euler([0.0, 0.0, 0.5], "ZYX")
+    >>> np.round(rt.quaternion_angle_distance(p, [q, -q]), 12)
+    array([0.5, 0.5])
     """
     pa = _quat(p, "p")
     qa = _quat(q, "q")

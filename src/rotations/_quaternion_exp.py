@@ -47,6 +47,21 @@ def quaternion_log(q: ArrayLike) -> F64:
     ------
     ValueError
         If ``q`` is not of shape (..., 4), holds NaN or infinity, or is zero.
+
+    See Also
+    --------
+    quaternion_exp : The inverse map.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+
+    The log of a quarter turn about z is ``(π/4) z``, half the rotation vector:
+
+    >>> q = rt.quaternion_from_euler([np.pi / 2, 0.0, 0.0], "ZYX")
+    >>> bool(np.allclose(rt.quaternion_log(q), [0.0, 0.0, np.pi / 4]))
+    True
     """
     u = _unit(q, "q")
     w = u[..., 0]
@@ -79,6 +94,22 @@ def quaternion_exp(v: ArrayLike) -> F64:
     ------
     ValueError
         If ``v`` is not of shape (..., 3) or holds NaN or infinity.
+
+    See Also
+    --------
+    quaternion_log : The inverse map (for angles up to π).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+
+    ``exp(φ n)`` is the turn by ``2φ`` about ``n``:
+
+    >>> np.round(rt.quaternion_exp([0.0, 0.0, np.pi / 4]), 6)
+    array([0.707107, 0.      , 0.      , 0.707107])
+    >>> rt.quaternion_exp([0.0, 0.0, 0.0])
+    array([1., 0., 0., 0.])
     """
     arr = as_float_array(v, "v", (3,), "pure quaternion (vector part)")
     phi = np.linalg.norm(arr, axis=-1)
@@ -108,6 +139,22 @@ def quaternion_power(q: ArrayLike, t: ArrayLike) -> F64:
     ------
     ValueError
         If ``q`` is not of shape (..., 4), is zero or not finite, or ``t`` is not finite.
+
+    See Also
+    --------
+    slerp : ``q0 (q0⁻¹ q1)^t``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+
+    A third of a quarter turn, three times, is the quarter turn:
+
+    >>> q = rt.quaternion_from_euler([np.pi / 2, 0.0, 0.0], "ZYX")
+    >>> r = rt.quaternion_power(q, 1 / 3)
+    >>> bool(np.allclose(rt.compose_quaternions(r, r, r), q))
+    True
     """
     ta = as_float_array(t, "t", (), "exponent")
     return quaternion_exp(ta[..., None] * quaternion_log(q))

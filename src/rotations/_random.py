@@ -56,6 +56,32 @@ def random_quaternion(
     ValueError
         If ``n`` is not None, a non-negative int or a tuple of them (a float, bool or
         string count is refused), or ``rng`` is not a Generator, an int or None.
+
+    See Also
+    --------
+    random_rotation_matrix : The same as matrices.
+
+    References
+    ----------
+    Shoemake, K. (1992). Uniform random rotations. In D. Kirk (ed.), Graphics Gems III, 124-132.
+    Academic Press.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+
+    A seed (or a Generator) makes the draw repeatable:
+
+    >>> q = rt.random_quaternion(1000, rng=0)
+    >>> q.shape
+    (1000, 4)
+    >>> bool(np.allclose(rt.quaternion_norm(q), 1.0))
+    True
+    >>> bool(np.array_equal(q, rt.random_quaternion(1000, rng=0)))
+    True
+    >>> bool((rt.random_quaternion(10, rng=0, canonical=True)[:, 0] >= 0).all())
+    True
     """
     gen = _generator(rng)
     shape = _shape(n)
@@ -91,6 +117,20 @@ def random_rotation_matrix(
     ------
     ValueError
         As :func:`random_quaternion`.
+
+    See Also
+    --------
+    random_quaternion : The same as quaternions.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+    >>> R = rt.random_rotation_matrix(5, rng=0)
+    >>> R.shape
+    (5, 3, 3)
+    >>> bool(rt.is_rotation_matrix(R).all())
+    True
     """
     q = random_quaternion(n, rng)
     flat = q.reshape(-1, 4)

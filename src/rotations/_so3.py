@@ -46,6 +46,24 @@ def hat(v: ArrayLike) -> F64:
     -------
     ndarray, shape (..., 3, 3)
         ``[[0, -z, y], [z, 0, -x], [-y, x, 0]]``.
+
+    See Also
+    --------
+    vee : The inverse map.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+
+    ``hat(v) @ p`` is the cross product ``v × p``:
+
+    >>> rt.hat([1.0, 2.0, 3.0])
+    array([[ 0., -3.,  2.],
+           [ 3.,  0., -1.],
+           [-2.,  1.,  0.]])
+    >>> bool(np.allclose(rt.hat([1.0, 2.0, 3.0]) @ [4.0, 5.0, 6.0], np.cross([1, 2, 3], [4, 5, 6])))
+    True
     """
     a = as_float_array(v, "v", (3,), "vector")
     x, y, z = a[..., 0], a[..., 1], a[..., 2]
@@ -68,6 +86,17 @@ def vee(S: ArrayLike) -> F64:
     Returns
     -------
     ndarray, shape (..., 3)
+
+    See Also
+    --------
+    hat : The inverse map.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+    >>> rt.vee(rt.hat([1.0, 2.0, 3.0]))
+    array([1., 2., 3.])
     """
     a = as_float_array(S, "S", (3, 3), "matrix")
     return 0.5 * np.stack(
@@ -148,6 +177,28 @@ def right_jacobian(phi: ArrayLike) -> F64:
     Returns
     -------
     ndarray, shape (..., 3, 3)
+
+    See Also
+    --------
+    right_jacobian_inverse : Its inverse.
+    left_jacobian : ``Jl(φ) = Jr(-φ)``.
+
+    References
+    ----------
+    Solà, J., Deray, J., Atchuthan, D. (2018). A micro Lie theory for state estimation in robotics.
+    arXiv:1812.01537.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+
+    To first order, ``Exp(φ + δ) = Exp(φ) Exp(Jr(φ) δ)`` (``Exp`` of a rotation vector):
+
+    >>> phi, d = np.array([0.3, -0.5, 0.8]), np.array([1e-7, 2e-7, -1e-7])
+    >>> R = rt.matrix_from_rotation_vector
+    >>> bool(np.allclose(R(phi + d), R(phi) @ R(rt.right_jacobian(phi) @ d), atol=1e-12))
+    True
     """
     return _jacobian(phi, -1.0)
 
@@ -165,6 +216,30 @@ def left_jacobian(phi: ArrayLike) -> F64:
     Returns
     -------
     ndarray, shape (..., 3, 3)
+
+    See Also
+    --------
+    left_jacobian_inverse : Its inverse.
+    right_jacobian : ``Jr(φ) = Jl(-φ)``.
+
+    References
+    ----------
+    Solà, J., Deray, J., Atchuthan, D. (2018). A micro Lie theory for state estimation in robotics.
+    arXiv:1812.01537.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+
+    To first order, ``Exp(φ + δ) = Exp(Jl(φ) δ) Exp(φ)`` (``Exp`` of a rotation vector):
+
+    >>> phi, d = np.array([0.3, -0.5, 0.8]), np.array([1e-7, 2e-7, -1e-7])
+    >>> R = rt.matrix_from_rotation_vector
+    >>> bool(np.allclose(R(phi + d), R(rt.left_jacobian(phi) @ d) @ R(phi), atol=1e-12))
+    True
+    >>> bool(np.allclose(rt.left_jacobian(-phi), rt.right_jacobian(phi)))
+    True
     """
     return _jacobian(phi, 1.0)
 
@@ -185,6 +260,23 @@ def right_jacobian_inverse(phi: ArrayLike) -> F64:
     ------
     ValueError
         An angle at or beyond ``2π``, where the Jacobian is singular.
+
+    See Also
+    --------
+    right_jacobian : The Jacobian it inverts.
+
+    References
+    ----------
+    Solà, J., Deray, J., Atchuthan, D. (2018). A micro Lie theory for state estimation in robotics.
+    arXiv:1812.01537.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+    >>> phi = np.array([0.3, -0.5, 0.8])
+    >>> bool(np.allclose(rt.right_jacobian_inverse(phi) @ rt.right_jacobian(phi), np.eye(3)))
+    True
     """
     return _jacobian_inverse(phi, 1.0)
 
@@ -205,5 +297,22 @@ def left_jacobian_inverse(phi: ArrayLike) -> F64:
     ------
     ValueError
         An angle at or beyond ``2π``.
+
+    See Also
+    --------
+    left_jacobian : The Jacobian it inverts.
+
+    References
+    ----------
+    Solà, J., Deray, J., Atchuthan, D. (2018). A micro Lie theory for state estimation in robotics.
+    arXiv:1812.01537.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+    >>> phi = np.array([0.3, -0.5, 0.8])
+    >>> bool(np.allclose(rt.left_jacobian_inverse(phi) @ rt.left_jacobian(phi), np.eye(3)))
+    True
     """
     return _jacobian_inverse(phi, -1.0)

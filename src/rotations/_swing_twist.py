@@ -56,6 +56,24 @@ def swing_twist(q: ArrayLike, axis: ArrayLike) -> tuple[F64, F64]:
     ------
     ValueError
         Zero quaternion or axis, NaN/inf, wrong trailing shapes, non-broadcastable leading shapes.
+
+    See Also
+    --------
+    quaternion_from_two_vectors : The swing is the shortest arc that moves the axis.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import rotations as rt
+
+    Yaw followed by pitch splits into the yaw (the twist about z) and the pitch:
+
+    >>> q = rt.quaternion_from_euler([0.5, 0.3, 0.0], "ZYX")
+    >>> swing, twist = rt.swing_twist(q, [0.0, 0.0, 1.0])
+    >>> bool(np.allclose(rt.quaternion_multiply(swing, twist), q))
+    True
+    >>> round(float(rt.quaternion_angle_distance(twist, rt.identity_quaternion())), 12)
+    0.5
     """
     from . import _estimation_kernels as E
 
