@@ -23,15 +23,9 @@ FUNCTIONS = sorted(n for n in rotations.__all__ if inspect.isfunction(getattr(ro
 
 # The axis-angle and rotation-vector functions move to their own module with their examples
 # (issue 18, deliverable 3); until that lands they are expected to lack them.
-PENDING = re.compile(r"^(axis_angle|rotation_vector)_from_|_from_(axis_angle|rotation_vector)$")
-
-
 def _params():
     for name in FUNCTIONS:
-        marks = []
-        if PENDING.search(name):
-            marks.append(pytest.mark.xfail(reason="examples come with _axis_angle.py"))
-        yield pytest.param(name, marks=marks, id=name)
+        yield pytest.param(name, id=name)
 
 
 def test_there_are_public_functions():
