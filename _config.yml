@@ -34,6 +34,17 @@ parse:
     - deflist
     - substitution
     - attrs_inline
+  # The conventions badge that opens every chapter, defined once here and placed with
+  # {{ conventions }} on a line of its own (CONTRIBUTING "Opening and closing a chapter").
+  myst_substitutions:
+    conventions: |
+      ```{margin} Conventions
+      :class: rotbook-conventions
+
+      Right-handed axes, active rotations $\mathbf{p}' = R\mathbf{p}$, radians; Hamilton
+      quaternions $(w, x, y, z)$, $q$ and $-q$ the same turn; Euler strings as SciPy spells
+      them ("ZYX" intrinsic, "xyz" extrinsic). All on the {ref}`conventions card <conventions>`.
+      ```
 
 bibtex_bibfiles:
   - book/references.bib

@@ -220,6 +220,95 @@ def is_check_sentence(sentence: str) -> bool:
     return bool(SAMPLE.search(sentence) or TOLERANCE.search(sentence))
 
 
+# ---- glossary terms at first use (tests/test_reader_path.py) ----
+
+# Surface forms for terms whose plain word is also used in other senses or has other forms; any
+# other term matches itself, with an optional plural, case-insensitively, dashes and
+# apostrophes either way.
+TERM_FORMS = {
+    # "sequence" of Euler angles: "Euler sequence", or "sequence" followed by its code string
+    "sequence": r"Euler\s+sequences?|sequences?(?=\s+`)",
+    # "inverse" as a noun: "the inverse", "its inverse", ...
+    "inverse": r"(the|its|an|their|whose)\s+inverses?(?!\s+(square|map|function|problem))",
+    "rotation matrix": r"rotation\s+matri(x|ces)",
+    "world and object axes": r"world\s+and\s+object\s+axes|world\s+axes|object\s+axes",
+    "Euler angles": r"Euler\s+angles?",
+    "angular velocity": r"angular\s+velocit(y|ies)",
+    "homogeneous coordinates": r"homogeneous\s+coordinates?",
+    "yaw, pitch and roll": r"yaw,\s+pitch\s+and\s+roll",
+    "active/passive": r"active/passive",
+    "MRP": r"MRPs?|modified\s+Rodrigues\s+parameters?",
+    "Lie algebra so(3)": r"Lie\s+algebra(\s+so\(3\))?",
+    "singularity": r"singularit(y|ies)",
+    "composition": r"compositions?(?!\s+of\s+(the\s+)?(a|an|the)?\s*(mesh|scene|models?))",
+}
+
+
+def glossary_terms() -> list[str]:
+    """The terms of ``book/glossary.md``, longest first."""
+    text = (ROOT / "book" / "glossary.md").read_text()
+    block = re.search(r"```\{glossary\}\n(.*?)\n```", text, re.S).group(1)
+    terms = [line.strip() for line in block.splitlines() if line and not line[0].isspace()]
+    return sorted(terms, key=len, reverse=True)
+
+
+def term_pattern(term: str) -> re.Pattern:
+    if term in TERM_FORMS:
+        body = TERM_FORMS[term]
+    else:
+        body = re.escape(term)
+        body = re.sub(r"\\?[–-]", "[–-]", body)
+        body = re.sub(r"\\?['’]", "['’]", body)
+        body = body.replace(r"\ ", r"\s+")
+        if re.search(r"[A-Za-z]$", term):
+            body += "(s|es)?"
+    return re.compile(rf"(?<![\w-])({body})(?![\w-])", re.I)
+
+
+def first_use_problems(text: str, terms: list[str] | None = None) -> list[str]:
+    """Glossary terms whose first use in the page's prose is not a ``{term}`` link.
+
+    Prose as for the word count, without headings and without ``{solution}`` bodies. Text inside
+    other roles (``{ref}``, ``{cite}``, ``{glue}``, ...), inline code, math and link text is not
+    a use. A ``{term}`` role is a linked use of its target; where a longer term matches, the
+    shorter terms inside it (the "quaternion" of "unit quaternion") are not a use.
+    """
+    terms = terms if terms is not None else glossary_terms()
+    problems = []
+    paras = paragraphs(text, skip=lambda context: "solution" in context)
+    prose = "\n".join(paras)
+    linked: dict[str, int] = {}
+    masked = list(prose)
+
+    def mask(a: int, b: int) -> None:
+        masked[a:b] = " " * (b - a)
+
+    for m in ROLE.finditer(prose):
+        if m.group(1) == "term":
+            target = re.sub(r"^.*<([^>]*)>$", r"\1", m.group(2)).strip().lower()
+            linked.setdefault(target, m.start())
+        mask(m.start(), m.end())
+    for m in re.finditer(r"\[[^\]]*\]\([^)]*\)", prose):
+        mask(m.start(), m.end())
+    for m in re.finditer(r"`[^`]*`", prose):  # code stays visible as a run of backticks
+        masked[m.start():m.end()] = "`" * (m.end() - m.start())
+    masked_text = "".join(masked)
+    bare: dict[str, int] = {}
+    for term in terms:
+        for m in term_pattern(term).finditer(masked_text):
+            bare.setdefault(term.lower(), m.start())
+            # inner words of a longer term are not uses of a shorter one
+            a, b = m.start(), m.end()
+            masked_text = masked_text[:a] + " " * (b - a) + masked_text[b:]
+    for term in terms:
+        key = term.lower()
+        if key in bare and (key not in linked or linked[key] > bare[key]):
+            start = bare[key]
+            context = prose[max(0, start - 40):start + 40].replace("\n", " ")
+            problems.append(f"{term!r} first used unlinked: ...{context}...")
+    return problems
+
+
 def flesch(text: str) -> str:
     try:
         import textstat
