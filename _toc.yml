@@ -3,6 +3,7 @@ root: book/intro
 parts:
   - caption: Before you start
     chapters:
+      - file: notebooks/00_quick_start
       - file: book/conventions
       - file: notebooks/00_playground
   - caption: Objects and their motion
@@ -42,4 +43,5 @@ parts:
     chapters:
       - file: book/glossary
       - file: book/api
+      - file: book/contributing
       - file: book/bibliography
