@@ -22,6 +22,8 @@ import prose_metrics as pm  # noqa: E402
 # Chapters that follow the reader's path; append yours when it does (in toc order).
 CHAPTERS: list[str] = [
     "notebooks/00_quick_start.md",
+    "notebooks/00_playground.md",
+    "notebooks/01_objects.md",
     "notebooks/03_rotation_matrices.md",
 ]
 

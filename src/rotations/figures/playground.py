@@ -19,7 +19,7 @@ from numpy.typing import NDArray
 
 from .. import matrix_from_euler, quaternion_from_euler
 from ..scenes import Scene
-from .gimbal import RIG_COLORS, gimbal_rig_meshes, gimbal_ring_poses
+from .gimbal import RIG_COLORS, RING_AXES, gimbal_rig_meshes, gimbal_ring_poses
 
 #: Slider settings (degrees) at which the browser test checks the page against ``rotations``.
 TEST_ANGLES_DEG = (
@@ -46,6 +46,49 @@ def reference_cases(angles_deg: Any = TEST_ANGLES_DEG) -> list[dict[str, Any]]:
         {"degrees": list(map(float, d)), "quaternion": qi.tolist(), "matrix": Ri.ravel().tolist()}
         for d, qi, Ri in zip(np.asarray(angles_deg, dtype=float), q, R, strict=True)
     ]
+
+
+#: Plain names for the hues of the rig's colours (the legend names a colour, it does not show
+#: a swatch: a swatch's contrast would depend on the theme).
+_HUE_NAMES = ((15, "red"), (40, "orange"), (70, "yellow"), (170, "green"), (260, "blue"),
+              (330, "purple"), (360, "red"))  # fmt: skip
+_SLIDERS = {"outer": "yaw", "middle": "pitch", "inner": "roll"}
+
+
+def color_name(hex_color: str) -> str:
+    """A plain colour name for ``"#rrggbb"``: grey when unsaturated, else its hue's name."""
+    import colorsys
+
+    r, g, b = (int(hex_color[k:k + 2], 16) / 255 for k in (1, 3, 5))
+    hue, _, saturation = colorsys.rgb_to_hls(r, g, b)
+    if saturation < 0.15:
+        return "grey"
+    return next(name for limit, name in _HUE_NAMES if 360 * hue <= limit)
+
+
+def ring_legend() -> list[dict[str, str]]:
+    """One row per part of the rig: its colour, what it turns about, and the slider that turns it.
+
+    Returns
+    -------
+    list of dict
+        Keys ``part``, ``colour``, ``turns about`` and ``slider``, outermost part first.
+    """
+    axis_names = {(1.0, 0.0, 0.0): "x", (0.0, 1.0, 0.0): "y", (0.0, 0.0, 1.0): "z"}
+    where = {"outer": "the vertical", "middle": "the outer ring's cross axis",
+             "inner": "the middle ring's cross axis, along the nose"}  # fmt: skip
+    rows = [{"part": "stand", "colour": color_name(RIG_COLORS["base"]), "slider": "none",
+             "turns about": "does not turn"}]  # fmt: skip
+    for ring in ("outer", "middle", "inner"):
+        rows.append({
+            "part": f"{ring} ring",
+            "colour": color_name(RIG_COLORS[ring]),
+            "slider": _SLIDERS[ring],
+            "turns about": f"{where[ring]} ({axis_names[RING_AXES[ring]]} at rest)",
+        })
+    rows.append({"part": "aircraft", "colour": color_name(RIG_COLORS["aircraft"]),
+                 "slider": "all three", "turns about": "rides in the inner ring"})  # fmt: skip
+    return rows
 
 
 def playground_scene() -> Scene:
