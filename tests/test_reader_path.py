@@ -24,7 +24,9 @@ CHAPTERS: list[str] = [
     "notebooks/00_quick_start.md",
     "notebooks/00_playground.md",
     "notebooks/01_objects.md",
+    "notebooks/02_transformations.md",
     "notebooks/03_rotation_matrices.md",
+    "notebooks/04_euler_angles.md",
 ]
 
 MAX_BOLD_NUMBERS = 5
