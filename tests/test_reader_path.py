@@ -27,6 +27,8 @@ CHAPTERS: list[str] = [
     "notebooks/02_transformations.md",
     "notebooks/03_rotation_matrices.md",
     "notebooks/04_euler_angles.md",
+    "notebooks/05_gimbal_lock.md",
+    "notebooks/06_interpolation_problem.md",
 ]
 
 MAX_BOLD_NUMBERS = 5
