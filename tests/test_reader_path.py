@@ -21,6 +21,18 @@ import prose_metrics as pm  # noqa: E402
 
 # Chapters that follow the reader's path; append yours when it does (in toc order).
 CHAPTERS: list[str] = [
+    "notebooks/07_axis_angle.md",
+    "notebooks/08_quaternion_algebra.md",
+    "notebooks/09_rotating_with_quaternions.md",
+    "notebooks/10_slerp.md",
+    "notebooks/11_conventions.md",
+    "notebooks/12_parametrizations.md",
+    "notebooks/13_splines.md",
+    "notebooks/14_kinematics.md",
+    "notebooks/15_estimation.md",
+    "notebooks/16_audit.md",
+    "notebooks/17_comparison.md",
+    "notebooks/18_verdict.md",
 ]
 
 MAX_BOLD_NUMBERS = 5
