@@ -21,6 +21,14 @@ import prose_metrics as pm  # noqa: E402
 
 # Chapters that follow the reader's path; append yours when it does (in toc order).
 CHAPTERS: list[str] = [
+]
+
+MAX_BOLD_NUMBERS = 5
+MAX_SHORT_SENTENCES = 3
+BADGE = "{{ conventions }}"
+
+# Chapters 7 to 18 (branch reader-chapters), in toc order after the list above.
+CHAPTERS += [
     "notebooks/07_axis_angle.md",
     "notebooks/08_quaternion_algebra.md",
     "notebooks/09_rotating_with_quaternions.md",
@@ -34,10 +42,6 @@ CHAPTERS: list[str] = [
     "notebooks/17_comparison.md",
     "notebooks/18_verdict.md",
 ]
-
-MAX_BOLD_NUMBERS = 5
-MAX_SHORT_SENTENCES = 3
-BADGE = "{{ conventions }}"
 
 pytestmark = pytest.mark.parametrize("chapter", CHAPTERS, ids=[Path(c).stem for c in CHAPTERS])
 
