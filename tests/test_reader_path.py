@@ -35,6 +35,22 @@ MAX_BOLD_NUMBERS = 5
 MAX_SHORT_SENTENCES = 3
 BADGE = "{{ conventions }}"
 
+# Chapters 7 to 18 (branch reader-chapters), in toc order after the list above.
+CHAPTERS += [
+    "notebooks/07_axis_angle.md",
+    "notebooks/08_quaternion_algebra.md",
+    "notebooks/09_rotating_with_quaternions.md",
+    "notebooks/10_slerp.md",
+    "notebooks/11_conventions.md",
+    "notebooks/12_parametrizations.md",
+    "notebooks/13_splines.md",
+    "notebooks/14_kinematics.md",
+    "notebooks/15_estimation.md",
+    "notebooks/16_audit.md",
+    "notebooks/17_comparison.md",
+    "notebooks/18_verdict.md",
+]
+
 pytestmark = pytest.mark.parametrize("chapter", CHAPTERS, ids=[Path(c).stem for c in CHAPTERS])
 
 
