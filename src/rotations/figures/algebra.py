@@ -109,17 +109,43 @@ def differences_latex(
 def stereographic(q: ArrayLike) -> NDArray[np.float64]:
     """Stereographic projection of unit quaternions from ``-1``: ``(x, y, z) / (1 + w)``.
 
+    For ``w < 0`` the same point is computed as ``(x, y, z) (1 - w) / (x² + y² + z²)`` (equal
+    for a unit quaternion, as ``1 + w = (1 - w²) / (1 - w)``), which keeps its relative accuracy
+    near ``-1``, where ``1 + w`` would cancel and the point runs off to infinity.
+
     Parameters
     ----------
     q : array_like, shape (..., 4)
-        Unit quaternions, none equal to ``-1``.
+        Unit quaternions (norm within 1e-9 of 1), none equal to ``-1``.
 
     Returns
     -------
     ndarray, shape (..., 3)
+
+    Raises
+    ------
+    ValueError
+        If the trailing axis is not 4, a component is not finite, a norm is not 1, or a
+        quaternion is ``-1`` (which the projection sends to infinity).
     """
     a = np.asarray(q, dtype=float)
-    return a[..., 1:] / (1.0 + a[..., :1])
+    if a.ndim == 0 or a.shape[-1] != 4:
+        raise ValueError(f"q must have shape (..., 4), got {a.shape}")
+    if not np.isfinite(a).all():
+        raise ValueError("q must be finite, got NaN or infinity")
+    norms = np.linalg.norm(a, axis=-1)
+    if np.any(np.abs(norms - 1) > 1e-9):
+        worst = float(norms.flat[np.argmax(np.abs(norms - 1))])
+        raise ValueError(f"q must be unit quaternions, got a norm of {worst}")
+    w, v = a[..., :1], a[..., 1:]
+    v2 = np.sum(v * v, axis=-1, keepdims=True)
+    south = w < 0
+    if np.any(south & (v2 == 0)):
+        raise ValueError(
+            "q must not be -1, the centre of the projection, which it sends to infinity; got -1"
+        )
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(south, v * (1.0 - w) / np.where(south, v2, 1.0), v / (1.0 + w))
 
 
 def circles_through_one(axes: ArrayLike, reach: float = 2.0, n: int = 120) -> NDArray[np.float64]:
@@ -239,3 +265,71 @@ def circle_fit_defect(points: ArrayLike) -> float:
     radius = float(np.sqrt(cx**2 + cy**2 - F))
     off = np.hypot(np.hypot(x - cx, y - cy) - radius, h)
     return float(off.max()) / radius
+
+
+def _style_3d(ax: Any, half: float) -> None:
+    """Equal axes from ``-half`` to ``half`` labelled i, j, k, with clear panes."""
+    for setter in (ax.set_xlim, ax.set_ylim, ax.set_zlim):
+        setter(-half, half)
+    ax.set_box_aspect((1, 1, 1))
+    ax.set_xlabel("i", labelpad=-12)
+    ax.set_ylabel("j", labelpad=-12)
+    ax.set_zlabel("k", labelpad=-12)
+    for pane in (ax.xaxis, ax.yaxis, ax.zaxis):
+        pane.set_pane_color((1, 1, 1, 0))
+        pane.set_ticklabels([])
+
+
+def great_circles_figure(axes: ArrayLike, starts: ArrayLike) -> Any:
+    """Fig. 8.1 for a first reading: few great circles of S³ in projection, each labelled.
+
+    Left: the great circles ``cos t + sin t u`` for the given ``axes`` (lines through the image
+    of ``1``, the origin, crossing the unit sphere of pure unit quaternions at ``u``, and running
+    off to ``-1`` at infinity), each labelled with its ``u``. Right: the circle of unit complex
+    numbers ``cos t + i sin t`` (the i axis, black) and its images ``p (cos t + i sin t)`` under
+    left multiplication by the unit quaternions ``starts`` (round circles), in a legend.
+    """
+    u = np.asarray(axes, dtype=float)
+    u = u / np.linalg.norm(u, axis=-1, keepdims=True)
+    p = np.asarray(starts, dtype=float)
+    fig = new_figure(8.6, 4.9)
+    left = fig.add_subplot(1, 2, 1, projection="3d")
+    right = fig.add_subplot(1, 2, 2, projection="3d")
+    for ax in (left, right):
+        _sphere(ax)
+    names = [_quaternion_label(np.r_[0.0, v]) for v in u]
+    for k, curve in enumerate(stereographic(circles_through_one(u))):
+        left.plot(*curve.T, color=f"C{k}", lw=2.2)
+        left.scatter(*u[k], color=f"C{k}", s=30, depthshade=False)
+        left.text(*(1.22 * u[k]), names[k], color=f"C{k}", fontsize=12, weight="bold")
+    left.scatter(0, 0, 0, color="k", s=36, depthshade=False)
+    left.text(0.1, -0.1, -0.35, "1", fontsize=12, weight="bold")
+    left.set_title("Through 1 and −1: straight lines", fontsize=11)
+    left.text2D(0.5, 0.0, "−1 is at infinity, at both ends of every line", fontsize=9,
+                ha="center", transform=left.transAxes)  # fmt: skip
+    _style_3d(left, 1.6)
+    base = stereographic(circles_through_one([[1.0, 0, 0]], reach=2.2))[0]
+    right.plot(*base.T, color="k", lw=2.0, label="cos t + i sin t (p = 1)")
+    for k, curve in enumerate(stereographic(hopf_circles(p))):
+        right.plot(*curve.T, color=f"C{k + 3}", lw=2.0, label=f"p = {_quaternion_label(p[k])}")
+    right.set_title("Missing −1: round circles", fontsize=11)
+    right.legend(loc="upper center", bbox_to_anchor=(0.5, 0.02), fontsize=9, frameon=False)
+    _style_3d(right, 2.2)
+    for ax in (left, right):
+        ax.view_init(elev=22, azim=-58)
+    return fig
+
+
+def _quaternion_label(q: ArrayLike) -> str:
+    """``0.71 + 0.71j`` style text for a quaternion, without its zero parts (``i`` for 0 + 1i)."""
+    parts = []
+    for value, unit in zip(np.asarray(q, dtype=float), ("", "i", "j", "k"), strict=True):
+        if abs(value) < 5e-3:
+            continue
+        text = "" if unit and abs(abs(value) - 1) < 5e-3 else f"{abs(value):.2f}"
+        sign = "−" if value < 0 else "+"
+        parts.append((sign, text + unit))
+    if not parts:
+        return "0"
+    head = ("−" if parts[0][0] == "−" else "") + parts[0][1]
+    return head + "".join(f" {s} {t}" for s, t in parts[1:])
