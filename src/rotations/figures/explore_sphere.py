@@ -36,7 +36,7 @@ from ..scenes import Scene
 from .algebra import stereographic
 
 #: Radius of the ball the scene shows; markers beyond it sit on its surface.
-VIEW_RADIUS = 2.5
+VIEW_RADIUS = 2.0
 #: Segments of the drawn great circle and of the drawn slerp arc.
 CIRCLE_SEGMENTS = 192
 ARC_SEGMENTS = 48
@@ -52,7 +52,7 @@ KEY_STEP = 5
 #: point's distance from the origin where that exceeds 1).
 AGREEMENT_TOL = 1e-9
 #: Where the aircraft sits, as a multiple of the camera's right-hand direction.
-AIRCRAFT_OFFSET = 3.7
+AIRCRAFT_OFFSET = 3.1
 VIEW_DIRECTION = (1.5, -2.0, 0.9)
 INITIAL = (60.0, 20.0, 30.0)
 INITIAL_SECOND = (-100.0, 40.0, -120.0)
@@ -262,7 +262,7 @@ def explorer_scene(state: dict[str, Any]) -> Scene:
     seg = np.concatenate([np.c_[np.arange(64), np.arange(1, 65)] + 65 * k for k in range(3)])
     scene.add_lines(pts, seg, name="sphere", color=COLORS["sphere"])
     for axis, color, letter in zip(np.eye(3), AXIS_COLORS, "ijk", strict=True):
-        scene.add_lines(np.stack([-VIEW_RADIUS * axis, VIEW_RADIUS * axis]), [[0, 1]],
+        scene.add_lines(np.stack([-1.4 * axis, 1.4 * axis]), [[0, 1]],
                         name=f"axis-{letter}", color=color)  # fmt: skip
     q, q2 = np.asarray(state["quaternion"]), np.asarray(state["second"])
     circle = _curve(q, q2, CIRCLE_SEGMENTS, whole=True)
@@ -271,17 +271,17 @@ def explorer_scene(state: dict[str, Any]) -> Scene:
         n = len(points) // 2
         scene.add_lines(points, np.arange(2 * n).reshape(n, 2), name=name, color=COLORS[color])
     shapes = {
-        "q": (pv.Sphere(radius=0.09, theta_resolution=14, phi_resolution=10), "q"),
-        "antipode": (pv.Cube(x_length=0.15, y_length=0.15, z_length=0.15), "q"),
-        "second": (pv.Sphere(radius=0.07, theta_resolution=12, phi_resolution=8), "second"),
-        "second-antipode": (pv.Cube(x_length=0.11, y_length=0.11, z_length=0.11), "second"),
+        "q": (pv.Sphere(radius=0.11, theta_resolution=14, phi_resolution=10), "q"),
+        "antipode": (pv.Cube(x_length=0.17, y_length=0.17, z_length=0.17), "q"),
+        "second": (pv.Sphere(radius=0.09, theta_resolution=12, phi_resolution=8), "second"),
+        "second-antipode": (pv.Cube(x_length=0.14, y_length=0.14, z_length=0.14), "second"),
     }
     # A marker at infinity (the antipode of the identity) is built at the origin; the page's
     # script hides it.
     for name, where in marker_positions(state).items():
         mesh, color = shapes[name]
         scene.add_mesh(mesh.translate(where, inplace=False), name=name, color=COLORS[color])
-    plane = aircraft(1.5)
+    plane = aircraft(1.4)
     centre = AIRCRAFT_OFFSET * _right()
     plane_mesh = to_pyvista(plane)
     plane_mesh.points = rotate_vectors(q, plane.vertices) + centre
