@@ -109,6 +109,7 @@ def test_explorer_html_and_weight():
     for name in ("yaw", "pitch", "roll"):
         assert f'name="{name}"' in page
     assert ex.describe(explorer.state) in page
+    assert "Shift + arrow keys to turn the view" in page and "or arrow keys to turn;" not in page
     # the scene was built at the initial state: the marker of q sits at q's point
     pts = explorer.scene.world_points("q")
     assert np.allclose(pts.mean(axis=0), explorer.state["point"], atol=1e-6)

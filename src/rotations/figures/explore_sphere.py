@@ -369,9 +369,15 @@ class SphereExplorer:
         data = html.escape(json.dumps(config), quote=True)
         cases = html.escape(json.dumps(self.cases), quote=True)
         description = html.escape(describe(self.state))
+        # On this scene the arrow keys turn the orientation; Shift + arrows turn the view.
+        scene = self.scene.to_html()
+        hint = "or arrow keys to turn;"
+        if hint not in scene:
+            raise RuntimeError(f"the viewer's hint no longer reads {hint!r}; update the explorer")
+        scene = scene.replace(hint, "or Shift + arrow keys to turn the view;")
         return (
             f'<div class="rot-sphere-explorer" data-config="{data}" data-cases="{cases}">'
-            + self.scene.to_html()
+            + scene
             + '<div class="rot-pg-controls">'
             + _slider("yaw", -180, 180, self.initial[0])
             + _slider("pitch", -90, 90, self.initial[1])
