@@ -115,6 +115,13 @@ def test_explorer_html_and_weight():
     assert np.allclose(pts.mean(axis=0), explorer.state["point"], atol=1e-6)
 
 
+def test_script_is_inlined_outside_the_book_build(monkeypatch):
+    monkeypatch.setenv("ROTBOOK_BUILD", "1")
+    assert "RotExploreSphere" not in ex.SphereExplorer().to_html()
+    monkeypatch.delenv("ROTBOOK_BUILD")
+    assert "window.RotExploreSphere" in ex.SphereExplorer().to_html()
+
+
 def test_clip_keeps_curves_inside_the_ball():
     pts = np.array([[0, 0, 0], [1, 0, 0], [5, 0, 0], [9, 0, 0], [np.nan] * 3, [0, 1, 0]], float)
     seg = ex._clip(pts).reshape(-1, 2, 3)

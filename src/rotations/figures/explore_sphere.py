@@ -26,6 +26,8 @@ from __future__ import annotations
 
 import html
 import json
+import os
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -34,6 +36,8 @@ from numpy.typing import ArrayLike, NDArray
 from .. import quaternion_angle_distance, quaternion_from_euler, rotate_vectors, slerp
 from ..scenes import Scene
 from .algebra import stereographic
+
+_SCRIPT = Path(__file__).resolve().parents[3] / "book" / "_static" / "rotexplore_sphere.js"
 
 #: Radius of the ball the scene shows; markers beyond it sit on its surface.
 VIEW_RADIUS = 2.0
@@ -394,6 +398,12 @@ class SphereExplorer:
             + '<div><p class="rot-pg-title">second orientation q₂; q·q₂</p>'
             + '<pre class="rot-sx-second"></pre></div></div>'
             + f'<p class="rot-sx-description">{description}</p></div>'
+            # Outside the book build (JupyterLab) the page has no site scripts: bring this one.
+            + (
+                ""
+                if os.environ.get("ROTBOOK_BUILD") == "1"
+                else f"<script>{_SCRIPT.read_text()}</script>"
+            )
         )
 
     def _repr_html_(self) -> str:
