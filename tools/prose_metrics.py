@@ -109,6 +109,7 @@ def prose_blocks(text: str, keep_checked: bool = False) -> list[tuple[str, str]]
     stack: list[tuple[str, str, bool]] = []  # (closing fence, context, is prose)
     in_options = False
     in_dollar = False
+    gated = ""  # "solution" between a gated {solution-start} and its {solution-end}
     for line in lines:
         stripped = line.strip()
         if stack and stripped == stack[-1][0]:
@@ -125,6 +126,8 @@ def prose_blocks(text: str, keep_checked: bool = False) -> list[tuple[str, str]]
         m = DIRECTIVE_OPEN.match(line)
         if m:
             fence, name, arg = m.group(2), m.group(3), m.group(4).strip()
+            if name in ("solution-start", "solution-end"):
+                gated = "solution" if name == "solution-start" else ""
             context = f"{name} {arg}".strip()
             stack.append((fence, context, name in PROSE_DIRECTIVES))
             in_options = True
@@ -149,7 +152,7 @@ def prose_blocks(text: str, keep_checked: bool = False) -> list[tuple[str, str]]
                 or stripped.startswith("+++")):
             out.append(("", ""))
             continue
-        context = " / ".join(c for _, c, _ in stack)
+        context = " / ".join([gated] * bool(gated) + [c for _, c, _ in stack])
         if not keep_checked and "rotbook-checked" in context:
             continue
         out.append((stripped, context))
