@@ -2,6 +2,12 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike
+
 AXIS_COLORS = {"x": "#d62728", "y": "#2ca02c", "z": "#1f77b4"}
 IMAGE_COLORS = {"x": "#ff9896", "y": "#98df8a", "z": "#aec7e8"}
 
@@ -11,3 +17,43 @@ def new_figure(width: float = 6.0, height: float = 4.0, **kwargs):
     import matplotlib.pyplot as plt
 
     return plt.figure(figsize=(width, height), layout="constrained", **kwargs)
+
+
+def style_axes_3d(
+    ax: Any,
+    half: float,
+    *,
+    center: ArrayLike = (0.0, 0.0, 0.0),
+    labels: Sequence[str] = ("x", "y", "z"),
+    ticklabels: bool = True,
+) -> None:
+    """Give a matplotlib 3D axes the book's look: a cube of view, labelled, with clear panes.
+
+    Parameters
+    ----------
+    ax : mpl_toolkits.mplot3d.Axes3D
+        The axes to style, in place.
+    half : float
+        Half the edge of the cube of view, centred on ``center``.
+    center : array_like, shape (3,)
+        Centre of the cube of view.
+    labels : sequence of str
+        The three axis labels, in the order x, y, z.
+    ticklabels : bool
+        Whether the axes keep their tick labels.
+    """
+    mid = np.asarray(center, dtype=float)
+    if mid.shape != (3,):
+        raise ValueError(f"center must have shape (3,), got {mid.shape}")
+    if len(labels) != 3:
+        raise ValueError(f"labels must name the 3 axes, got {len(labels)}")
+    for setter, m in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), mid, strict=True):
+        setter(m - half, m + half)
+    ax.set_box_aspect((1, 1, 1))
+    ax.set_xlabel(labels[0])
+    ax.set_ylabel(labels[1])
+    ax.set_zlabel(labels[2])
+    for pane in (ax.xaxis, ax.yaxis, ax.zaxis):
+        pane.set_pane_color((1, 1, 1, 0))
+        if not ticklabels:
+            pane.set_ticklabels([])

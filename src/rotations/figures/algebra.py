@@ -19,7 +19,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from .. import quaternion_multiply
 from ..symbolic import Derivation
-from ._style import new_figure
+from ._style import new_figure, style_axes_3d
 
 LETTERS = ("i", "j", "k")
 
@@ -180,17 +180,6 @@ def _sphere(ax: Any) -> None:
         ax.plot(np.sin(m) * np.cos(b), np.sin(m) * np.sin(b), np.cos(m), color="0.85", lw=0.6)
 
 
-def _square(ax: Any, half: float) -> None:
-    for setter in (ax.set_xlim, ax.set_ylim, ax.set_zlim):
-        setter(-half, half)
-    ax.set_box_aspect((1, 1, 1))
-    ax.set_xlabel("i")
-    ax.set_ylabel("j")
-    ax.set_zlabel("k")
-    for pane in (ax.xaxis, ax.yaxis, ax.zaxis):
-        pane.set_pane_color((1, 1, 1, 0))
-
-
 def sphere_figure(axes: ArrayLike, starts: ArrayLike) -> Any:
     """Unit quaternions in stereographic projection: two panels.
 
@@ -211,12 +200,12 @@ def sphere_figure(axes: ArrayLike, starts: ArrayLike) -> Any:
     left.scatter(0, 0, 0, color="k", s=25, depthshade=False)
     left.text(0.08, 0.08, -0.25, "1", fontsize=11)
     left.set_title(r"$\cos t + \sin t\,\mathbf{u}$", fontsize=11)
-    _square(left, 1.6)
+    style_axes_3d(left, 1.6, labels=("i", "j", "k"))
     _sphere(right)
     for k, curve in enumerate(stereographic(hopf_circles(starts))):
         right.plot(*curve.T, color=colors[k % 10], lw=1.6)
     right.set_title(r"$p\,(\cos t + i \sin t)$", fontsize=11)
-    _square(right, 2.0)
+    style_axes_3d(right, 2.0, labels=("i", "j", "k"))
     for ax in (left, right):
         ax.view_init(elev=22, azim=-58)
     return fig

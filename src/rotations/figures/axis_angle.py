@@ -24,7 +24,7 @@ from .. import (
 )
 from ..models import aircraft, to_pyvista
 from ..scenes import Scene
-from ._style import new_figure
+from ._style import new_figure, style_axes_3d
 
 EPS = float(np.finfo(float).eps)
 AXIS_COLOR = "#222222"
@@ -223,15 +223,7 @@ def rodrigues_figure(axis: ArrayLike, v: ArrayLike, theta: float) -> Any:
     every = np.vstack([circle, [0, 0, 0], 1.3 * u * np.linalg.norm(vv)])
     lo, hi = every.min(axis=0), every.max(axis=0)
     mid, half = (lo + hi) / 2, (hi - lo).max() / 2
-    for setter, m in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), mid, strict=True):
-        setter(m - half, m + half)
-    ax.set_box_aspect((1, 1, 1))
-    ax.set_xlabel("x")
-    ax.set_ylabel("y")
-    ax.set_zlabel("z")
-    for pane in (ax.xaxis, ax.yaxis, ax.zaxis):
-        pane.set_pane_color((1, 1, 1, 0))
-        pane.set_ticklabels([])
+    style_axes_3d(ax, half, center=mid, ticklabels=False)
     ax.view_init(elev=20, azim=-140)
     return fig
 
