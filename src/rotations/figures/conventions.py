@@ -23,8 +23,7 @@ from .. import (
     quaternion_multiply,
     rotate_vectors,
 )
-from ..models import aircraft, to_pyvista
-from ..scenes import Scene
+from ._side_by_side import side_by_side_scene
 from ._style import AXIS_COLORS, new_figure
 from .tables import html_table
 
@@ -460,28 +459,21 @@ def euler_order_scene(angles: ArrayLike = (np.pi / 3, -np.pi / 5, np.pi / 2.5), 
     extr = [Rx(roll * t) for t in ramp]
     extr += [Ry(pitch * t) @ Rx(roll) for t in ramp]
     extr += [Rz(yaw * t) @ Ry(pitch) @ Rx(roll) for t in ramp]
-    plane = to_pyvista(aircraft(length=1.5))
-    scene = Scene(
+    stages = ["yaw / roll", "pitch / pitch", "roll / yaw"]
+    return side_by_side_scene(
+        {
+            "intrinsic": quaternion_from_matrix(np.array(intr)),
+            "extrinsic": quaternion_from_matrix(np.array(extr)),
+        },
+        {"intrinsic": "#4c72b0", "extrinsic": "#dd8452"},
+        (0.0, -2.4, 0.0),
         alt="Two aircraft, blue on the left and orange on the right, turn in three stages about "
         "different axes and end in the same orientation.",
         caption='Intrinsic <code>"ZYX"</code> (left, blue: yaw, then pitch about the new y, then '
         'roll about the newest x) and extrinsic <code>"xyz"</code> (right, orange: roll, pitch, '
         "yaw about the fixed world axes) reach the same orientation. Press Play; drag to turn.",
-        height=380,
+        length=1.5,
+        fps=12,
+        labels=[f"stage {s + 1}: {stages[s]}" for s in range(3) for _ in range(n)],
+        world_axes=(0.8, (0, 0, -0.9)),
     )
-    offsets = {"intrinsic": np.array([0.0, 1.2, 0.0]), "extrinsic": np.array([0.0, -1.2, 0.0])}
-    colors = {"intrinsic": "#4c72b0", "extrinsic": "#dd8452"}
-    for name in offsets:
-        scene.add_mesh(plane, name=name, color=colors[name])
-    scene.add_axes(0.8, origin=(0, 0, -0.9))
-    poses = {}
-    for name, mats in (("intrinsic", intr), ("extrinsic", extr)):
-        quats = quaternion_from_matrix(np.array(mats))
-        for f in range(1, len(quats)):  # a continuous path: no jumps from q to -q
-            if quats[f] @ quats[f - 1] < 0:
-                quats[f] *= -1
-        poses[name] = np.concatenate([quats, np.broadcast_to(offsets[name], (3 * n, 3))], axis=1)
-    stages = ["yaw / roll", "pitch / pitch", "roll / yaw"]
-    labels = [f"stage {s + 1}: {stages[s]}" for s in range(3) for _ in range(n)]
-    scene.animate(poses, fps=12, labels=labels)
-    return scene

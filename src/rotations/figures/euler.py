@@ -16,9 +16,9 @@ from .. import (
     quaternion_from_matrix,
     quaternion_multiply,
 )
-from ..models import aircraft, to_pyvista
 from ..scenes import Scene
-from ._style import AXIS_COLORS, new_figure
+from ._side_by_side import side_by_side_scene
+from ._style import new_figure
 
 #: The six Tait-Bryan sequences (three different axes) and the six proper Euler sequences
 #: (first axis repeated last), intrinsic spelling.
@@ -228,10 +228,6 @@ def staged_matrices(
     return mats[2] @ mats[1] @ mats[0]
 
 
-def _body_axes(length: float) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
-    return np.vstack([np.zeros(3), length * np.eye(3)]), np.array([[0, 1], [0, 2], [0, 3]])
-
-
 def euler_orders_scene(
     angles: tuple[float, float, float] = (np.pi / 2, -np.pi / 4, np.pi / 2),
     n_frames: int = 48,
@@ -242,8 +238,15 @@ def euler_orders_scene(
     Middle: extrinsic xyz (roll, pitch, yaw about the fixed world axes). Right: extrinsic
     zyx (yaw, pitch, roll about the fixed world axes). The first two end alike.
     """
-    plane = to_pyvista(aircraft(length=2.0))
-    scene = Scene(
+    orders = ("intrinsic", "extrinsic", "world_zyx")
+    stage = np.clip(np.linspace(-0.25, 3.0, n_frames), 0.0, 3.0)
+    names = ("yaw | roll | yaw", "pitch | pitch | pitch", "roll | yaw | roll")
+    labels = ["start" if s == 0 else f"turn {int(np.ceil(s))}: {names[int(np.ceil(s)) - 1]}"
+              for s in stage]  # fmt: skip
+    return side_by_side_scene(
+        {o: quaternion_from_matrix(staged_matrices(angles, o, n_frames)) for o in orders},
+        {"intrinsic": "#4c72b0", "extrinsic": "#dd8452", "world_zyx": "#8c8c8c"},
+        (0.0, 2.3, 0.0),
         alt="Three aircraft side by side receive a yaw, a pitch and a roll one turn at a time. "
         "The left one turns about its own axes in the order yaw, pitch, roll; the middle one "
         "about the world axes in the order roll, pitch, yaw; the right one about the world axes "
@@ -256,31 +259,11 @@ def euler_orders_scene(
         "x, green left-wing y, blue up z). Press Play; drag to turn.",
         height=400,
         view_direction=(2.4, -0.5, 0.9),
+        fps=12,
+        labels=labels,
+        world_axes=(0.6, (-0.4, -1.15, -1.3)),
+        body_axes=1.15,
     )
-    offsets = {
-        "intrinsic": (0.0, -2.3, 0.0),
-        "extrinsic": (0.0, 0.0, 0.0),
-        "world_zyx": (0.0, 2.3, 0.0),
-    }
-    colors = {"intrinsic": "#4c72b0", "extrinsic": "#dd8452", "world_zyx": "#8c8c8c"}
-    points, segments = _body_axes(1.15)
-    poses = {}
-    for order, offset in offsets.items():
-        scene.add_mesh(plane, name=order, color=colors[order])
-        quats = quaternion_from_matrix(staged_matrices(angles, order, n_frames))
-        pose = np.concatenate([quats, np.broadcast_to(offset, (n_frames, 3))], axis=1)
-        poses[order] = pose
-        for k, axis in enumerate("xyz"):
-            name = f"{order}:{axis}"
-            scene.add_lines(points[[0, k + 1]], segments[:1], name=name, color=AXIS_COLORS[axis])
-            poses[name] = pose
-    scene.add_axes(0.6, origin=(-0.4, -1.15, -1.3))
-    stage = np.clip(np.linspace(-0.25, 3.0, n_frames), 0.0, 3.0)
-    names = ("yaw | roll | yaw", "pitch | pitch | pitch", "roll | yaw | roll")
-    labels = ["start" if s == 0 else f"turn {int(np.ceil(s))}: {names[int(np.ceil(s)) - 1]}"
-              for s in stage]  # fmt: skip
-    scene.animate(poses, fps=12, labels=labels)
-    return scene
 
 
 def final_orientation_quaternions(

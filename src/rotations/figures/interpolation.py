@@ -31,6 +31,7 @@ from .. import (
 from .. import splines as spl
 from ..models import aircraft, icosphere, to_pyvista
 from ..scenes import Scene
+from ._side_by_side import side_by_side_scene
 from ._style import new_figure
 
 F64 = NDArray[np.float64]
@@ -485,36 +486,23 @@ def small_angle_figure(formula: Callable[[F64, F64, F64], F64]):
     return fig
 
 
-def _poses(quats: F64, offset: ArrayLike) -> F64:
-    return np.concatenate([quats, np.broadcast_to(np.asarray(offset, float), (len(quats), 3))], 1)
-
-
 def long_way_scene(n_frames: int = 48) -> Scene:
     """Two aircraft between the same keyframes: slerp with the sign flip, and without it."""
     q0, q1 = (quaternion_from_euler(a, "ZYX") for a in LONG_WAY_ZYX)
     t = np.linspace(0.0, 1.0, n_frames)
-    runs = {"short": slerp(q0, q1, t), "long": spl.slerp_no_flip(q0, q1, t)}
-    offsets = {"short": np.array([0.0, 1.15, 0.0]), "long": np.array([0.0, -1.15, 0.0])}
-    colors = {"short": "#4c72b0", "long": "#d62728"}
-    scene = Scene(
+    return side_by_side_scene(
+        {"short": slerp(q0, q1, t), "long": spl.slerp_no_flip(q0, q1, t)},
+        {"short": "#4c72b0", "long": "#d62728"},
+        (0.0, -2.3, 0.0),
         alt="Two aircraft turning from the same start pose to the same end pose. The blue one "
         "turns a little, across the short arc; the red one spins almost a full turn the other "
         "way round. Their nose tips leave trails of matching colours.",
         caption="The forgotten sign flip. Blue: slerp with the shorter-arc rule; red: the same "
         "formula without it. Both start and end in the same poses. Press Play; drag to turn.",
-        height=380,
         view_direction=(1.5, 0.5, 1.5),
+        labels=[f"t = {v:.2f}" for v in t],
+        trail=nose_tip(2.0),
     )
-    plane = to_pyvista(aircraft(2.0))
-    tip = nose_tip(2.0)
-    segments = np.column_stack([np.arange(n_frames - 1), np.arange(1, n_frames)])
-    for name, quats in runs.items():
-        scene.add_mesh(plane, name=name, color=colors[name])
-        trail = matrix_from_quaternion(quats) @ tip + offsets[name]
-        scene.add_lines(trail, segments, name=f"{name}:trail", color=colors[name])
-    labels = [f"t = {v:.2f}" for v in t]
-    scene.animate({k: _poses(v, offsets[k]) for k, v in runs.items()}, fps=16, labels=labels)
-    return scene
 
 
 def comparison_runs(n_frames: int = 48) -> dict[str, F64]:
@@ -528,14 +516,11 @@ def comparison_runs(n_frames: int = 48) -> dict[str, F64]:
 
 def comparison_scene(n_frames: int = 48) -> Scene:
     """Three aircraft between the same two keyframes: slerp, Euler lerp and matrix lerp."""
-    runs = comparison_runs(n_frames)
-    offsets = {
-        "slerp": (0.0, 2.1, 0.0),
-        "Euler ZYX": (0.0, 0.0, 0.0),
-        "matrix lerp": (0.0, -2.1, 0.0),
-    }
-    colors = {"slerp": "#4c72b0", "Euler ZYX": "#55a868", "matrix lerp": "#dd8452"}
-    scene = Scene(
+    t = np.linspace(0.0, 1.0, n_frames)
+    return side_by_side_scene(
+        comparison_runs(n_frames),
+        {"slerp": "#4c72b0", "Euler ZYX": "#55a868", "matrix lerp": "#dd8452"},
+        (0.0, -2.1, 0.0),
         alt="Three aircraft in a row turning between the same start and end poses. The blue "
         "one (slerp) turns steadily; the green one (Euler lerp) swings round the long way in "
         "yaw; the orange one (matrix lerp, re-orthonormalised) follows the blue one's path but "
@@ -545,17 +530,8 @@ def comparison_scene(n_frames: int = 48) -> Scene:
         "the interpolation problem. Press Play; drag to turn.",
         height=400,
         view_direction=(1.5, 0.5, 1.5),
-    )
-    plane = to_pyvista(aircraft(2.0))
-    for name in runs:
-        scene.add_mesh(plane, name=name, color=colors[name])
-    t = np.linspace(0.0, 1.0, n_frames)
-    scene.animate(
-        {k: _poses(v, offsets[k]) for k, v in runs.items()},
-        fps=16,
         labels=[f"t = {v:.2f}" for v in t],
     )
-    return scene
 
 
 #: Keyframes of the spline example: intrinsic ZYX angles (degrees) at u = 0, 1, ..., 5.

@@ -5,10 +5,10 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from .. import integrate_angular_velocity, matrix_from_quaternion
+from .. import integrate_angular_velocity
 from ..comparison.integration import ConingMotion, ConvergenceResult
-from ..models import aircraft, to_pyvista
 from ..scenes import Scene
+from ._side_by_side import side_by_side_scene
 from ._style import new_figure
 from .tables import HTMLTable, html_table
 
@@ -123,16 +123,17 @@ def coning_scene_runs(
     return t, truth, integrated
 
 
-def _poses(quats: F64, offset: tuple[float, float, float]) -> F64:
-    return np.concatenate([quats, np.broadcast_to(np.asarray(offset, float), (len(quats), 3))], 1)
-
-
 def coning_scene(periods: float = 3.0, steps_per_period: int = 8) -> Scene:
     """Two aircraft in coning motion: the closed form, and the held-rate integration of it."""
     import pyvista as pv
 
     t, truth, integrated = coning_scene_runs(periods=periods, steps_per_period=steps_per_period)
-    scene = Scene(
+    arrow = pv.Arrow(start=(0, 0, 0), direction=(0, 0, 1), scale=1.2, tip_length=0.2,
+                     tip_radius=0.05, shaft_radius=0.015)  # fmt: skip
+    return side_by_side_scene(
+        {"truth": truth, "integrated": integrated},
+        {"truth": "#4c72b0", "integrated": "#dd8452"},
+        (0.0, -2.6, 0.0),
         alt="Two small aircraft side by side, each with a black arrow standing out of its back "
         "along its own z axis. Both wobble so that the arrow sweeps a cone about the vertical. "
         "The blue one follows the exact motion and its arrow tip traces one closed circle; the "
@@ -142,25 +143,10 @@ def coning_scene(periods: float = 3.0, steps_per_period: int = 8) -> Scene:
         caption="Coning motion. Blue: the closed-form attitude. Orange: the exact "
         "(zeroth-order-hold) quaternion update, fed the mean rate of each of eight steps per "
         "period. The trails are the tips of the body z axes. Press Play; drag to turn.",
-        height=380,
+        length=1.6,
         view_direction=(1.2, -1.6, 1.3),
+        fps=8,
+        labels=[f"t = {v:.3f} s" for v in t],
+        trail=(0.0, 0.0, 1.2),
+        carried={"z": (arrow, "#222222")},
     )
-    plane = to_pyvista(aircraft(1.6))
-    arrow = pv.Arrow(start=(0, 0, 0), direction=(0, 0, 1), scale=1.2, tip_length=0.2,
-                     tip_radius=0.05, shaft_radius=0.015)  # fmt: skip
-    runs = {"truth": truth, "integrated": integrated}
-    offsets = {"truth": (0.0, 1.3, 0.0), "integrated": (0.0, -1.3, 0.0)}
-    colors = {"truth": "#4c72b0", "integrated": "#dd8452"}
-    tip = np.array([0.0, 0.0, 1.2])
-    segments = np.column_stack([np.arange(len(t) - 1), np.arange(1, len(t))])
-    for name, q in runs.items():
-        scene.add_mesh(plane, name=name, color=colors[name])
-        scene.add_mesh(arrow, name=f"{name}:z", color="#222222")
-        trail = matrix_from_quaternion(q) @ tip + np.asarray(offsets[name])
-        scene.add_lines(trail, segments, name=f"{name}:trail", color=colors[name])
-    poses = {}
-    for name, q in runs.items():
-        poses[name] = _poses(q, offsets[name])
-        poses[f"{name}:z"] = _poses(q, offsets[name])
-    scene.animate(poses, fps=8, labels=[f"t = {v:.3f} s" for v in t])
-    return scene

@@ -6,8 +6,8 @@ import numpy as np
 
 from .. import elementary_matrix, quaternion_from_matrix
 from ..animation import FramePlayer, animate_figure
-from ..models import aircraft, to_pyvista
 from ..scenes import Scene
+from ._side_by_side import side_by_side_scene
 from ._style import AXIS_COLORS, IMAGE_COLORS, new_figure
 
 
@@ -89,26 +89,22 @@ def order_scene(first: tuple[str, float], second: tuple[str, float], n_frames: i
     The left one applies ``first`` then ``second`` (matrix ``R2 @ R1``), the right one the
     reverse. Both are animated, the first rotation in the first half of the frames.
     """
-    plane = to_pyvista(aircraft(length=1.6))
-    scene = Scene(
+    half = n_frames // 2
+    ramp = np.concatenate([np.linspace(0, 1, half), np.ones(n_frames - half)])
+    ramp2 = np.concatenate([np.zeros(half), np.linspace(0, 1, n_frames - half)])
+    runs = {}
+    for side, (a, b) in (("left", (first, second)), ("right", (second, first))):
+        mats = elementary_matrix(b[0], b[1] * ramp2) @ elementary_matrix(a[0], a[1] * ramp)
+        runs[side] = quaternion_from_matrix(mats)
+    return side_by_side_scene(
+        runs,
+        {"left": "#4c72b0", "right": "#dd8452"},
+        (0.0, -2.6, 0.0),
         alt="Two aircraft side by side turned by the same two quarter turns in opposite orders; "
         "they end in different orientations.",
         caption="The same two rotations in two orders. Press Play to watch them applied one at "
         "a time; drag to look from any side. Left: first then second; right: the reverse.",
-        height=380,
+        length=1.6,
+        fps=16,
+        world_axes=(0.9, (0, 0, -0.9)),
     )
-    offsets = {"left": np.array([0.0, 1.3, 0.0]), "right": np.array([0.0, -1.3, 0.0])}
-    colors = {"left": "#4c72b0", "right": "#dd8452"}
-    for side in offsets:
-        scene.add_mesh(plane, name=side, color=colors[side])
-    scene.add_axes(0.9, origin=(0, 0, -0.9))
-    half = n_frames // 2
-    ramp = np.concatenate([np.linspace(0, 1, half), np.ones(n_frames - half)])
-    ramp2 = np.concatenate([np.zeros(half), np.linspace(0, 1, n_frames - half)])
-    poses = {}
-    for side, (a, b) in (("left", (first, second)), ("right", (second, first))):
-        mats = elementary_matrix(b[0], b[1] * ramp2) @ elementary_matrix(a[0], a[1] * ramp)
-        quats = quaternion_from_matrix(mats)
-        poses[side] = np.concatenate([quats, np.broadcast_to(offsets[side], (n_frames, 3))], axis=1)
-    scene.animate(poses, fps=16)
-    return scene
