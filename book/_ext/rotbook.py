@@ -16,6 +16,7 @@ from sphinx.application import Sphinx
 from sphinx.config import Config
 
 ROOT = Path(__file__).resolve().parents[2]
+# The site's own files (style sheet, icons).
 STATIC = Path(__file__).resolve().parents[1] / "_static"
 # Only the MathJax pieces the pages load: the loader, the core, TeX input with the extensions it
 # may autoload, CHTML output with its fonts, and the assistive MathML that screen readers read.
@@ -55,14 +56,26 @@ def on_config_inited(app: Sphinx, config: Config) -> None:
         config.html_favicon = str(STATIC / "favicon.svg")
 
 
+def package_static() -> Path:
+    """The scripts' one copy: package data of ``rotations`` (``src/rotations/_static``).
+
+    The scenes and players inline the same files outside the book (see ``rotations._web``);
+    every ``*.js`` file there is served and loaded on every page, with no list to keep.
+    """
+    from rotations._web import static_files
+
+    return Path(str(static_files()))
+
+
 def on_builder_inited(app: Sphinx) -> None:
     if app.builder.format != "html":
         return
-    app.config.html_static_path.append(str(STATIC))
+    scripts = package_static()
+    app.config.html_static_path.extend([str(STATIC), str(scripts)])
     for css in sorted(STATIC.glob("*.css")):
         app.add_css_file(css.name)
-    for js in sorted(STATIC.glob("*.js")):
-        app.add_js_file(js.name, defer="defer")
+    for js in sorted({p.name for folder in (STATIC, scripts) for p in folder.glob("*.js")}):
+        app.add_js_file(js, defer="defer")
 
 
 def _is_mathjax(script) -> bool:

@@ -2,8 +2,8 @@
 
 ``matplotlib``'s own ``to_jshtml`` links Font Awesome from a CDN; this player needs nothing from
 the network. Frames are encoded as WebP data URIs at a modest resolution, and the book's shared
-script (``book/_static/rotplayer.js``) plays them. Outside the book build (JupyterLab) the script is
-inlined in the output so the player still works.
+script (``rotplayer.js``, package data of ``rotations``: see :mod:`rotations._web`) plays them.
+Outside the book build (JupyterLab) the script is inlined in the output so the player still works.
 
 matplotlib and Pillow are imported lazily.
 """
@@ -13,17 +13,17 @@ from __future__ import annotations
 import base64
 import html
 import io
-import json
-import os
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
-_PLAYER_JS = Path(__file__).resolve().parents[2] / "book" / "_static" / "rotplayer.js"
+from ._web import figure_html, frame_controls
+
+#: The package script (:mod:`rotations._web`) that plays frame sequences in the page.
+PLAYER_SCRIPT = "rotplayer.js"
 
 
 def _data_uri(image: NDArray[np.uint8], quality: int) -> str:
@@ -74,32 +74,19 @@ class FramePlayer:
         return sum(len(f) for f in self.frames)
 
     def to_html(self, *, inline_player: bool | None = None) -> str:
-        if inline_player is None:
-            inline_player = os.environ.get("ROTBOOK_BUILD") != "1"
         data = {"frames": list(self.frames), "fps": self.fps}
         if self.labels is not None:
             data["labels"] = list(self.labels)
-        payload = json.dumps(data, separators=(",", ":")).replace("</", "<\\/")
         alt = html.escape(self.alt, quote=True)
-        # What the frame slider announces before the player script takes over.
-        first = f"frame 1 of {len(self.frames)}, time 0.00 s"
-        if self.labels is not None:
-            first = f"{self.labels[0]} ({first})"
-        parts = [
-            '<figure class="rot-player">',
-            f'<img src="{self.frames[0]}" alt="{alt}">',
-            '<div class="rot-controls">'
-            '<button type="button" class="rot-play">Play</button>'
-            f'<input type="range" class="rot-frame" min="0" max="{len(self.frames) - 1}" value="0" '
-            f'aria-label="Animation frame" aria-valuetext="{html.escape(first, quote=True)}">'
-            '<span class="rot-frame-label"></span></div>',
-            f'<script type="application/json">{payload}</script>',
-            f"<figcaption>{self.caption}</figcaption>" if self.caption else "",
-            "</figure>",
-        ]
-        if inline_player:
-            parts.append(f"<script>{_PLAYER_JS.read_text()}</script>")
-        return "".join(parts)
+        return figure_html(
+            "rot-player",
+            content=[f'<img src="{self.frames[0]}" alt="{alt}">'],
+            controls=frame_controls(len(self.frames), self.labels),
+            data=data,
+            caption=self.caption,
+            script=PLAYER_SCRIPT,
+            inline=inline_player,
+        )
 
     def _repr_html_(self) -> str:
         return self.to_html()

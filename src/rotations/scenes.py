@@ -5,8 +5,9 @@ keyframed pose per mesh. It renders two ways from the same data:
 
 * :meth:`Scene.screenshot` renders off screen with pyvista (VTK), for static figures;
 * :meth:`Scene.to_html` writes a ``<div class="rot-scene">`` that the book's one shared WebGL
-  viewer (``book/_static/rotviewer.js``) draws and lets the reader turn with the mouse, so a
-  scene carries only its own data (base64 float32 vertices and uint32 indices), not a viewer.
+  viewer (``rotviewer.js``, package data: see :mod:`rotations._web`) draws and lets the reader
+  turn with the mouse, so a scene carries only its own data (base64 float32 vertices and
+  uint32 indices), not a viewer.
 
 Conventions: right-handed, z up, poses as unit quaternions ``(w, x, y, z)`` (Hamilton) applied
 about the origin followed by a translation, ``p' = R(q) p + t``.
@@ -18,18 +19,18 @@ from __future__ import annotations
 
 import base64
 import html
-import json
 import os
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import quaternion_from_matrix, rotate_vectors
+from ._web import figure_html, frame_controls
 
-_VIEWER_JS = Path(__file__).resolve().parents[2] / "book" / "_static" / "rotviewer.js"
+#: The package script (:mod:`rotations._web`) that draws scenes in the page.
+VIEWER_SCRIPT = "rotviewer.js"
 _FOV = 0.6  # vertical field of view of the viewer, radians; pyvista is set to match
 
 
@@ -346,9 +347,6 @@ class Scene:
         With ``still`` (the default) the figure carries a picture of the scene rendered at
         build time, shown without JavaScript or WebGL 2 and until the viewer is set up.
         """
-        if inline_viewer is None:
-            inline_viewer = os.environ.get("ROTBOOK_BUILD") != "1"
-        payload = json.dumps(self.to_json(), separators=(",", ":")).replace("</", "<\\/")
         alt = html.escape(self.alt, quote=True)
         controls = [
             '<button type="button" class="rot-zoom-in" aria-label="Zoom in">+</button>',
@@ -356,44 +354,35 @@ class Scene:
             '<button type="button" class="rot-reset">Reset view</button>',
         ]
         if self.poses or self.morphs:
-            first = (
-                f"{self.frame_labels[0]} (frame 1 of {self.frame_count}, time 0.00 s)"
-                if self.frame_labels
-                else f"frame 1 of {self.frame_count}, time 0.00 s"
-            )
-            controls = [
-                '<button type="button" class="rot-play">Play</button>',
-                f'<input type="range" class="rot-frame" min="0" max="{self.frame_count - 1}" '
-                f'value="0" aria-label="Animation frame" '
-                f'aria-valuetext="{html.escape(first, quote=True)}">',
-                '<span class="rot-frame-label"></span>',
-                *controls,
-            ]
+            controls = [*frame_controls(self.frame_count, self.frame_labels), *controls]
         picture = (
             f'<img class="rot-scene-still" src="{self.still()}" alt="{alt}" '
             f'width="560" height="{int(self.height)}">'
             if still
             else ""
         )
-        parts = [
-            f'<figure class="rot-scene" style="--rot-height:{int(self.height)}px">',
-            picture,
-            f'<canvas role="img" aria-label="{alt}" tabindex="0"></canvas>',
-            '<p class="rot-scene-note">A still picture of a 3D scene; with JavaScript and '
-            "WebGL 2 the reader can turn it.</p>",
-            f'<div class="rot-controls">{"".join(controls)}'
-            '<span class="rot-hint">Drag, or two fingers on a touch screen, or arrow keys to '
-            "turn; Ctrl + wheel, + and \u2212 keys or buttons to zoom; 0 or double-click to reset."
-            "</span>"
-            '<span class="rot-zoom-hint" role="status" hidden>Ctrl + wheel zooms the scene.</span>'
-            "</div>",
-            f'<script type="application/json">{payload}</script>',
-            f"<figcaption>{self.caption}</figcaption>" if self.caption else "",
-            "</figure>",
-        ]
-        if inline_viewer:
-            parts.append(f"<script>{_VIEWER_JS.read_text()}</script>")
-        return "".join(parts)
+        return figure_html(
+            "rot-scene",
+            style=f"--rot-height:{int(self.height)}px",
+            content=[
+                picture,
+                f'<canvas role="img" aria-label="{alt}" tabindex="0"></canvas>',
+                '<p class="rot-scene-note">A still picture of a 3D scene; with JavaScript and '
+                "WebGL 2 the reader can turn it.</p>",
+            ],
+            controls=[
+                *controls,
+                '<span class="rot-hint">Drag, or two fingers on a touch screen, or arrow keys '
+                "to turn; Ctrl + wheel, + and \u2212 keys or buttons to zoom; 0 or double-click "
+                "to reset.</span>"
+                '<span class="rot-zoom-hint" role="status" hidden>Ctrl + wheel zooms the scene.'
+                "</span>",
+            ],
+            data=self.to_json(),
+            caption=self.caption,
+            script=VIEWER_SCRIPT,
+            inline=inline_viewer,
+        )
 
     def _repr_html_(self) -> str:
         return self.to_html()
