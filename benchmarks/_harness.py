@@ -8,7 +8,9 @@ setting is to take effect (BLAS reads the variables once, at load time)::
     print(format_table(rows))
 
 Each operation is timed interleaved with its anchor (project, anchor, anchor,
-project, ... so that drift and frequency changes hit both alike); the median
+project, ... so that drift and frequency changes hit both alike) by
+:func:`rotations.comparison.timing.time_side_by_side`, the one timing harness of the
+book's comparison too; the median
 of the repeats is reported as nanoseconds per element (batch operations) or per
 call (single-rotation operations, each sample a loop of calls), and the ratio
 project/anchor is compared with the target. :func:`import_times` measures the
@@ -25,12 +27,13 @@ for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUME
 import subprocess  # noqa: E402
 import sys  # noqa: E402
 import tempfile  # noqa: E402
-import time  # noqa: E402
 from collections.abc import Callable  # noqa: E402
 from dataclasses import dataclass  # noqa: E402
 from typing import Any  # noqa: E402
 
 import numpy as np  # noqa: E402
+
+from rotations.comparison.timing import time_side_by_side  # noqa: E402
 
 __all__ = ["Op", "default_ops", "format_table", "import_times", "measure", "single_ops"]
 
@@ -69,17 +72,6 @@ class Op:
     calls: int = 0
 
 
-def _time(f: Thunk, calls: int = 0) -> float:
-    if calls:
-        t0 = time.perf_counter()
-        for _ in range(calls):
-            f()
-        return (time.perf_counter() - t0) / calls
-    t0 = time.perf_counter()
-    f()
-    return time.perf_counter() - t0
-
-
 def measure(ops: list[Op], n: int, repeats: int = 7, seed: int = 0) -> list[dict[str, Any]]:
     """Time each operation beside its anchor.
 
@@ -105,19 +97,13 @@ def measure(ops: list[Op], n: int, repeats: int = 7, seed: int = 0) -> list[dict
         rng = np.random.default_rng(seed)
         size = 1 if op.calls else n
         proj, anch = op.setup(size, rng)
-        proj()
-        anch()
-        tp: list[float] = []
-        ta: list[float] = []
-        for r in range(repeats):
-            if r % 2 == 0:
-                tp.append(_time(proj, op.calls))
-                ta.append(_time(anch, op.calls))
-            else:
-                ta.append(_time(anch, op.calls))
-                tp.append(_time(proj, op.calls))
-        p_ns = float(np.median(tp)) * 1e9 / size
-        a_ns = float(np.median(ta)) * 1e9 / size
+        # One warm-up call each, then interleaved samples (project, anchor, anchor, project, ...)
+        # of one call (a batch op) or of ``op.calls`` calls (a single-rotation op).
+        timed = time_side_by_side(
+            {"project": proj, "anchor": anch}, n=size, repeats=repeats, number=op.calls or 1
+        )
+        p_ns = timed.ns_per_element("project")
+        a_ns = timed.ns_per_element("anchor")
         ratio = p_ns / a_ns
         rows.append(
             {

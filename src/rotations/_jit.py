@@ -38,7 +38,7 @@ from numba import njit
 
 F = TypeVar("F", bound=Callable[..., Any])
 
-__all__ = ["KERNEL_OPTIONS", "kernel", "warm_up"]
+__all__ = ["KERNEL_OPTIONS", "inline_kernel", "kernel", "warm_up"]
 
 #: Compiler settings shared by every kernel of the package.
 KERNEL_OPTIONS: dict[str, Any] = {
@@ -70,6 +70,21 @@ def kernel(fn: F | str | list[str]) -> F | Callable[[F], F]:
     if callable(fn):
         return njit(**KERNEL_OPTIONS)(fn)
     return njit(fn, **KERNEL_OPTIONS)
+
+
+def inline_kernel(fn: F) -> F:
+    """Compile a small step with the shared settings, inlined into every kernel that calls it.
+
+    numba inlines the function at its intermediate representation (``inline="always"``), so a
+    step shared by several loops (:func:`rotations._kinematics_kernels.rk4_step`, say) costs
+    each of them what writing it out in place would: a fair comparison of loops that share it.
+
+    Parameters
+    ----------
+    fn : callable
+        The function, compiled lazily for the types it is called with.
+    """
+    return njit(inline="always", **KERNEL_OPTIONS)(fn)
 
 
 def warm_up(env: dict[str, str] | None = None, timeout: float = 900.0) -> float:

@@ -9,9 +9,9 @@ from __future__ import annotations
 
 import math
 
-from ._jit import kernel
+from ._jit import inline_kernel, kernel
 
-__all__ = ["integrate_quaternion", "qdot"]
+__all__ = ["integrate_quaternion", "qdot", "rk4_step"]
 
 
 @kernel
@@ -26,6 +26,32 @@ def qdot(w, x, y, z, a, b, c, s, half):
         half * (w * a + s * cx),
         half * (w * b + s * cy),
         half * (w * c + s * cz),
+    )
+
+
+@inline_kernel
+def rk4_step(w, x, y, z, a0, b0, c0, am, bm, cm, a1, b1, c1, s, half, dt, dt2, dt6, two):
+    """One classical Runge-Kutta step of ``q̇ = qdot(q, ω)``, before renormalising.
+
+    The rate is ``(a0, b0, c0)`` at the step's start, ``(am, bm, cm)`` at its middle and
+    ``(a1, b1, c1)`` at its end (all three alike for a rate held over the step); ``dt2 = dt/2``
+    and ``dt6 = dt/6``. Returns the new ``(w, x, y, z)``, not yet of unit norm.
+    """
+    k1w, k1x, k1y, k1z = qdot(w, x, y, z, a0, b0, c0, s, half)
+    k2w, k2x, k2y, k2z = qdot(
+        w + dt2 * k1w, x + dt2 * k1x, y + dt2 * k1y, z + dt2 * k1z, am, bm, cm, s, half
+    )
+    k3w, k3x, k3y, k3z = qdot(
+        w + dt2 * k2w, x + dt2 * k2x, y + dt2 * k2y, z + dt2 * k2z, am, bm, cm, s, half
+    )
+    k4w, k4x, k4y, k4z = qdot(
+        w + dt * k3w, x + dt * k3x, y + dt * k3y, z + dt * k3z, a1, b1, c1, s, half
+    )
+    return (
+        w + dt6 * (k1w + two * (k2w + k3w) + k4w),
+        x + dt6 * (k1x + two * (k2x + k3x) + k4x),
+        y + dt6 * (k1y + two * (k2y + k3y) + k4y),
+        z + dt6 * (k1z + two * (k2z + k3z) + k4z),
     )
 
 
@@ -71,20 +97,9 @@ def integrate_quaternion(q0, omega, k, method, s, out):
             )
             nw, nx, ny, nz = w + dt * k2w, x + dt * k2x, y + dt * k2y, z + dt * k2z
         else:
-            k1w, k1x, k1y, k1z = qdot(w, x, y, z, a, b, c, s, half)
-            k2w, k2x, k2y, k2z = qdot(
-                w + dt2 * k1w, x + dt2 * k1x, y + dt2 * k1y, z + dt2 * k1z, a, b, c, s, half
+            nw, nx, ny, nz = rk4_step(
+                w, x, y, z, a, b, c, a, b, c, a, b, c, s, half, dt, dt2, dt6, two
             )
-            k3w, k3x, k3y, k3z = qdot(
-                w + dt2 * k2w, x + dt2 * k2x, y + dt2 * k2y, z + dt2 * k2z, a, b, c, s, half
-            )
-            k4w, k4x, k4y, k4z = qdot(
-                w + dt * k3w, x + dt * k3x, y + dt * k3y, z + dt * k3z, a, b, c, s, half
-            )
-            nw = w + dt6 * (k1w + two * (k2w + k3w) + k4w)
-            nx = x + dt6 * (k1x + two * (k2x + k3x) + k4x)
-            ny = y + dt6 * (k1y + two * (k2y + k3y) + k4y)
-            nz = z + dt6 * (k1z + two * (k2z + k3z) + k4z)
         r = one / math.sqrt(nw * nw + nx * nx + ny * ny + nz * nz)
         w, x, y, z = nw * r, nx * r, ny * r, nz * r
         out[i, 0], out[i, 1], out[i, 2], out[i, 3] = w, x, y, z

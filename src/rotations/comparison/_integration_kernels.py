@@ -11,7 +11,7 @@ import math
 import numpy as np
 
 from .._jit import kernel
-from .._kinematics_kernels import qdot
+from .._kinematics_kernels import rk4_step
 
 __all__ = ["gram_schmidt", "integrate_matrix", "mdot", "rk4_sampled"]
 
@@ -149,20 +149,9 @@ def rk4_sampled(q0, omega, k, s, out):
         a0, b0, c0 = omega[2 * i, 0], omega[2 * i, 1], omega[2 * i, 2]
         am, bm, cm = omega[2 * i + 1, 0], omega[2 * i + 1, 1], omega[2 * i + 1, 2]
         a1, b1, c1 = omega[2 * i + 2, 0], omega[2 * i + 2, 1], omega[2 * i + 2, 2]
-        k1w, k1x, k1y, k1z = qdot(w, x, y, z, a0, b0, c0, s, half)
-        k2w, k2x, k2y, k2z = qdot(
-            w + dt2 * k1w, x + dt2 * k1x, y + dt2 * k1y, z + dt2 * k1z, am, bm, cm, s, half
+        nw, nx, ny, nz = rk4_step(
+            w, x, y, z, a0, b0, c0, am, bm, cm, a1, b1, c1, s, half, dt, dt2, dt6, two
         )
-        k3w, k3x, k3y, k3z = qdot(
-            w + dt2 * k2w, x + dt2 * k2x, y + dt2 * k2y, z + dt2 * k2z, am, bm, cm, s, half
-        )
-        k4w, k4x, k4y, k4z = qdot(
-            w + dt * k3w, x + dt * k3x, y + dt * k3y, z + dt * k3z, a1, b1, c1, s, half
-        )
-        nw = w + dt6 * (k1w + two * (k2w + k3w) + k4w)
-        nx = x + dt6 * (k1x + two * (k2x + k3x) + k4x)
-        ny = y + dt6 * (k1y + two * (k2y + k3y) + k4y)
-        nz = z + dt6 * (k1z + two * (k2z + k3z) + k4z)
         r = one / math.sqrt(nw * nw + nx * nx + ny * ny + nz * nz)
         w, x, y, z = nw * r, nx * r, ny * r, nz * r
         out[i, 0], out[i, 1], out[i, 2], out[i, 3] = w, x, y, z

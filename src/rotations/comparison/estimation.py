@@ -18,7 +18,7 @@ interval. The functions return plain dicts (no formatting) for the chapter and t
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -196,6 +196,35 @@ def ratio_interval(samples: dict[str, list[float]], a: str, b: str) -> tuple[flo
     return float(med), float(lo), float(hi)
 
 
+def _timed_against(
+    thunks: dict[str, Callable[[], object]],
+    ref: str,
+    *,
+    n: int,
+    per: str,
+    repeats: int,
+    min_time: float,
+) -> dict:
+    """Time ``thunks`` side by side (BLAS on one thread) and state each against ``ref``.
+
+    Returns ``repeats``; ``seconds`` (median per call) and ``us per <per>`` (microseconds per
+    one of the ``n`` items a call handles) by candidate; ``ratios``: ``{name: (median, lo,
+    hi)}`` of each candidate's paired time over ``ref``'s; ``timing``: the
+    :class:`~rotations.comparison.timing.SideBySide` with the per-repeat samples.
+    """
+    if ref not in thunks:
+        raise ValueError(f"ref must be one of {list(thunks)}, got {ref!r}")
+    with single_threaded_blas():
+        res = time_side_by_side(thunks, n=n, repeats=repeats, min_time=min_time)
+    return {
+        "repeats": repeats,
+        "seconds": dict(res.seconds),
+        f"us per {per}": {k: v * 1e6 / n for k, v in res.seconds.items()},
+        "ratios": {k: ratio_interval(res.samples, k, ref) for k in thunks},
+        "timing": res,
+    }
+
+
 def wahba_cost(
     n_problems: int = 2000, n_vectors: int = 10, repeats: int = 9, min_time: float = 1e-2,
     seed: int = 1,
@@ -220,18 +249,14 @@ def wahba_cost(
     for f in kernels.values():  # compile before timing
         f(a[:2], b[:2], w[:2])
     thunks = {name: (lambda f=f: f(a, b, w)) for name, f in kernels.items()}
-    with single_threaded_blas():
-        res = time_side_by_side(thunks, n=n_problems, repeats=repeats, min_time=min_time)
-    ref = "SVD (Kabsch)"
+    timed = _timed_against(
+        thunks, "SVD (Kabsch)", n=n_problems, per="problem", repeats=repeats, min_time=min_time
+    )
     return {
         "n_problems": n_problems,
         "n_vectors": n_vectors,
-        "repeats": repeats,
-        "seconds": dict(res.seconds),
-        "us per problem": {k: v * 1e6 / n_problems for k, v in res.seconds.items()},
-        "ratios": {k: ratio_interval(res.samples, k, ref) for k in thunks},
+        **timed,
         "representation": {k: rep for k, (rep, _) in WAHBA_CANDIDATES.items()},
-        "timing": res,
     }
 
 
@@ -316,19 +341,10 @@ def averaging_cost(
         "quaternion (eigenvector)": lambda: E.chordal_mean_batch(q, w),
         "matrix (SVD projection)": lambda: E.projected_matrix_mean_batch(R, w),
     }
-    with single_threaded_blas():
-        res = time_side_by_side(thunks, n=n_sets, repeats=repeats, min_time=min_time)
-    ref = "matrix (SVD projection)"
-    return {
-        "n_sets": n_sets,
-        "n_rotations": n_rotations,
-        "repeats": repeats,
-        "seconds": dict(res.seconds),
-        "us per set": {k: v * 1e6 / n_sets for k, v in res.seconds.items()},
-        "ratios": {k: ratio_interval(res.samples, k, ref) for k in thunks},
-        "max difference": diff,
-        "timing": res,
-    }
+    timed = _timed_against(
+        thunks, "matrix (SVD projection)", n=n_sets, per="set", repeats=repeats, min_time=min_time
+    )
+    return {"n_sets": n_sets, "n_rotations": n_rotations, **timed, "max difference": diff}
 
 
 def estimate_measurements(

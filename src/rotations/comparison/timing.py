@@ -37,6 +37,7 @@ __all__ = [
     "operation_suite",
     "prediction_rows",
     "single_threaded_blas",
+    "time_per_call",
     "time_side_by_side",
 ]
 
@@ -143,6 +144,29 @@ def machine_info() -> dict[str, str]:
     }
 
 
+def time_per_call(f: Thunk, number: int = 1) -> float:
+    """Seconds per call of ``f``, timed over ``number`` calls back to back (one sample).
+
+    Parameters
+    ----------
+    f : callable
+        A thunk (no arguments).
+    number : int
+        Calls in the sample (at least 1).
+
+    Returns
+    -------
+    float
+        Wall-clock seconds of the sample over ``number``.
+    """
+    if number < 1:
+        raise ValueError(f"number: must be at least 1, got {number}")
+    t0 = time.perf_counter()
+    for _ in range(number):
+        f()
+    return (time.perf_counter() - t0) / number
+
+
 def calibrate_number(f: Thunk, min_time: float = 2e-3, max_number: int = 100_000) -> int:
     """How many calls of ``f`` make one sample last at least ``min_time`` seconds.
 
@@ -162,10 +186,7 @@ def calibrate_number(f: Thunk, min_time: float = 2e-3, max_number: int = 100_000
     """
     number = 1
     while True:
-        t0 = time.perf_counter()
-        for _ in range(number):
-            f()
-        elapsed = time.perf_counter() - t0
+        elapsed = time_per_call(f, number) * number
         if elapsed >= min_time or number >= max_number:
             return number
         number *= 2
@@ -268,6 +289,7 @@ def time_side_by_side(
     repeats: int = 7,
     min_time: float = 2e-3,
     warmup: bool = True,
+    number: int | None = None,
 ) -> SideBySide:
     """Time several thunks together: interleaved repeats, median per call.
 
@@ -289,6 +311,9 @@ def time_side_by_side(
     warmup : bool
         Calibrate the calls per sample (the first, untimed call warms the thunk up); if False,
         one call per sample and no warm-up.
+    number : int, optional
+        Calls per sample for every candidate, instead of calibrating; with ``warmup`` each
+        candidate is first called once, untimed.
 
     Returns
     -------
@@ -298,20 +323,24 @@ def time_side_by_side(
         raise ValueError("candidates: need at least one thunk to time")
     if repeats < 1:
         raise ValueError(f"repeats: must be at least 1, got {repeats}")
+    if number is not None and number < 1:
+        raise ValueError(f"number: must be at least 1, got {number}")
     names = list(candidates)
-    # The first call of the calibration is the warm-up.
-    number = {name: calibrate_number(candidates[name], min_time) if warmup else 1 for name in names}
+    if number is not None:
+        if warmup:
+            for name in names:
+                candidates[name]()
+        calls = dict.fromkeys(names, number)
+    else:
+        # The first call of the calibration is the warm-up.
+        calls = {k: calibrate_number(candidates[k], min_time) if warmup else 1 for k in names}
     samples: dict[str, list[float]] = {name: [] for name in names}
     for r in range(repeats):
         shift = r % len(names)
         for name in names[shift:] + names[:shift]:
-            f, k = candidates[name], number[name]
-            t0 = time.perf_counter()
-            for _ in range(k):
-                f()
-            samples[name].append((time.perf_counter() - t0) / k)
+            samples[name].append(time_per_call(candidates[name], calls[name]))
     seconds = {name: float(np.median(samples[name])) for name in names}
-    return SideBySide(n=n, repeats=repeats, seconds=seconds, samples=samples, number=number)
+    return SideBySide(n=n, repeats=repeats, seconds=seconds, samples=samples, number=calls)
 
 
 # --- The operations compared in the book -------------------------------------------------------
@@ -586,9 +615,7 @@ def choose_n(
         for cands in operation_suite(probe_n, groups).values():
             for f in cands.values():
                 f()
-                t0 = time.perf_counter()
-                f()
-                per_element += (time.perf_counter() - t0) / probe_n
+                per_element += time_per_call(f) / probe_n
     for size in sizes:
         if (repeats + 1) * size * per_element <= budget_seconds:
             return int(size)
@@ -785,11 +812,7 @@ def measure_compiled(
                 names = list(suite[g])
                 shift = r % len(names)
                 for c in names[shift:] + names[:shift]:
-                    f, k = suite[g][c], number[g][c]
-                    t0 = time.perf_counter()
-                    for _ in range(k):
-                        f()
-                    samples[g][c].append((time.perf_counter() - t0) / k)
+                    samples[g][c].append(time_per_call(suite[g][c], number[g][c]))
     return {
         g: SideBySide(
             n=max(1, n // SMALLER.get(g, 1)),
