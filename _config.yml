@@ -38,15 +38,19 @@ parse:
 bibtex_bibfiles:
   - book/references.bib
   - book/bib/audit.bib
-  - book/bib/axis-angle-algebra.bib
+  - book/bib/axis-angle.bib
   - book/bib/comparison.bib
+  - book/bib/conventions.bib
   - book/bib/estimation.bib
-  - book/bib/euler-gimbal.bib
+  - book/bib/euler-angles.bib
+  - book/bib/gimbal-lock.bib
   - book/bib/interpolation.bib
   - book/bib/kinematics.bib
-  - book/bib/objects-transforms.bib
+  - book/bib/objects.bib
   - book/bib/parametrizations.bib
-  - book/bib/rotating-conventions.bib
+  - book/bib/quaternion-algebra.bib
+  - book/bib/rotating-with-quaternions.bib
+  - book/bib/transformations.bib
 
 latex:
   latex_documents:

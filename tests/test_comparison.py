@@ -15,8 +15,8 @@ import rotations as rt
 from rotations.comparison import (
     counts,
     drift,
-    interpolation_quality,
     kernels,
+    path_evenness,
     singularities,
     storage,
     timing,
@@ -201,8 +201,8 @@ def test_choose_steps_is_round_and_bounded():
 
 
 def test_interpolation_quality_measures_speed():
-    res = interpolation_quality.interpolation_quality(20, 33, seed=2)
-    assert set(res.variation) == set(interpolation_quality.METHODS)
+    res = path_evenness.interpolation_quality(20, 33, seed=2)
+    assert set(res.variation) == set(path_evenness.METHODS)
     assert res.worst_variation("slerp") < 1e-9
     assert res.median_variation("nlerp") > 1e-3
     for m in ("slerp", "nlerp", "matrix lerp + SVD"):
@@ -316,7 +316,7 @@ def test_compiled_interpolants_are_the_same_geodesic():
     kernels.interpolate_slerp(p, q2, t, s4)
     kernels.interpolate_matrix_geodesic(A, rt.matrix_from_quaternion(q2), t, g9)
     assert np.allclose(rt.matrix_from_quaternion(s4), g9, atol=1e-7)
-    quality = interpolation_quality.geodesic_quality(10, n_samples=9)
+    quality = path_evenness.geodesic_quality(10, n_samples=9)
     assert quality["variation"]["matrix geodesic"] < 1e-9 < quality["variation"]["nlerp"]
 
 

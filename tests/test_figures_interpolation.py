@@ -13,7 +13,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
 import rotations as rt
-from rotations.figures import interpolation as fig
+from rotations.figures import keyframe_paths as fig
 
 SCENE_LIMIT = 300_000
 

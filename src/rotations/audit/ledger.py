@@ -343,7 +343,7 @@ def _lerp_determinant() -> CheckResult:
 
 
 def _no_sequence_shortest() -> CheckResult:
-    from ..figures.interpolation import sequence_lengths
+    from ..figures.keyframe_paths import sequence_lengths
 
     lengths = sequence_lengths()
     shortest = min(min(v) for v in lengths.values())

@@ -7,7 +7,7 @@ formulas beside the published ones, and of what each compiled candidate computes
 :mod:`.timing` (a side-by-side timing harness, the numpy-level and the compiled candidates it
 times, bootstrap intervals of their ratios), :mod:`.drift` (long chains of compositions in
 float32 and float64, and the repairs),
-:mod:`.interpolation_quality` (angular-speed variation of four interpolation methods),
+:mod:`.path_evenness` (how evenly four interpolation methods move: angular-speed variation),
 :mod:`.singularities` (conditioning of the maps to each representation) and :mod:`.verdict`
 (the verdict table, built from those results by stated rules).
 
@@ -19,7 +19,7 @@ from . import (
     counts,
     drift,
     integration,
-    interpolation_quality,
+    path_evenness,
     singularities,
     storage,
     timing,
@@ -30,7 +30,7 @@ __all__ = [
     "counts",
     "drift",
     "integration",
-    "interpolation_quality",
+    "path_evenness",
     "singularities",
     "storage",
     "timing",

@@ -540,7 +540,7 @@ def _decide_interpolate(m: Mapping, t: float) -> VerdictRow:
 
 
 def _measure_interpolate(ctx: Context) -> dict:
-    from .interpolation_quality import geodesic_quality
+    from .path_evenness import geodesic_quality
 
     q = ctx.once("geodesic", lambda: geodesic_quality(ctx.config.interp_pairs, seed=ctx.seed))
     return {"result": ctx.compiled()["interpolate"], "variation": q["variation"],

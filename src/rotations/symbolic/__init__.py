@@ -18,7 +18,7 @@ Modules: ``elementary`` (R_x, R_y, R_z), ``euler`` (Euler products),
 ``quaternion`` (product, conjugate, inverse), ``rotation`` (sandwich,
 Rodrigues, quaternion → matrix, half angle, double cover), ``identities``
 (exact zero tests, orthogonality, determinant), ``opcount`` and ``costs``
-(operation counts), ``numeric`` (lambdify), ``interpolation`` (slerp and nlerp on the 3-sphere).
+(operation counts), ``numeric`` (lambdify), ``slerp_nlerp`` (slerp and nlerp on the 3-sphere).
 """
 
 from .algebra import (
@@ -62,12 +62,6 @@ from .gimbal import (
     vee,
 )
 from .identities import determinant, orthogonality_defect, reduce_identity, reduce_matrix
-from .interpolation import (
-    SlerpDerivation,
-    nlerp_angle_rate,
-    slerp_derivation,
-    slerp_weight_defects,
-)
 from .numeric import lambdify_array
 from .opcount import OPERATIONS, count_operations, count_program, program_outputs
 from .quaternion import (
@@ -95,6 +89,12 @@ from .rotation import (
     rodrigues_rotation,
     sandwich,
     unit_constraint,
+)
+from .slerp_nlerp import (
+    SlerpDerivation,
+    nlerp_angle_rate,
+    slerp_derivation,
+    slerp_weight_defects,
 )
 
 __all__ = [
