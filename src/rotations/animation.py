@@ -2,7 +2,7 @@
 
 ``matplotlib``'s own ``to_jshtml`` links Font Awesome from a CDN; this player needs nothing from
 the network. Frames are encoded as WebP data URIs at a modest resolution, and the book's shared
-script (``rotplayer.js``, package data of ``rotations``: see :mod:`rotations._web`) plays them.
+script (``rotplayer.js``, package data of ``rotations``: see ``rotations._web``) plays them.
 Outside the book build (JupyterLab) the script is inlined in the output so the player still works.
 
 matplotlib and Pillow are imported lazily.
@@ -22,7 +22,7 @@ from numpy.typing import NDArray
 
 from ._web import figure_html, frame_controls
 
-#: The package script (:mod:`rotations._web`) that plays frame sequences in the page.
+#: The package script (``rotations._web``) that plays frame sequences in the page.
 PLAYER_SCRIPT = "rotplayer.js"
 
 

@@ -5,7 +5,7 @@ keyframed pose per mesh. It renders two ways from the same data:
 
 * :meth:`Scene.screenshot` renders off screen with pyvista (VTK), for static figures;
 * :meth:`Scene.to_html` writes a ``<div class="rot-scene">`` that the book's one shared WebGL
-  viewer (``rotviewer.js``, package data: see :mod:`rotations._web`) draws and lets the reader
+  viewer (``rotviewer.js``, package data: see ``rotations._web``) draws and lets the reader
   turn with the mouse, so a scene carries only its own data (base64 float32 vertices and
   uint32 indices), not a viewer.
 
@@ -29,7 +29,7 @@ from numpy.typing import ArrayLike, NDArray
 from . import quaternion_from_matrix, rotate_vectors
 from ._web import figure_html, frame_controls
 
-#: The package script (:mod:`rotations._web`) that draws scenes in the page.
+#: The package script (``rotations._web``) that draws scenes in the page.
 VIEWER_SCRIPT = "rotviewer.js"
 _FOV = 0.6  # vertical field of view of the viewer, radians; pyvista is set to match
 
