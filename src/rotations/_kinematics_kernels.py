@@ -11,7 +11,7 @@ import math
 
 from ._jit import inline_kernel, kernel
 
-__all__ = ["integrate_quaternion", "qdot", "rk4_step", "unit4"]
+__all__ = ["integrate_quaternion", "qdot", "rk4_step"]
 
 
 @kernel
@@ -27,13 +27,6 @@ def qdot(w, x, y, z, a, b, c, s, half):
         half * (w * b + s * cy),
         half * (w * c + s * cz),
     )
-
-
-@inline_kernel
-def unit4(w, x, y, z, one):
-    """``(w, x, y, z)`` divided by its norm (``one`` is 1 in the arrays' dtype)."""
-    r = one / math.sqrt(w * w + x * x + y * y + z * z)
-    return w * r, x * r, y * r, z * r
 
 
 @inline_kernel
@@ -107,6 +100,7 @@ def integrate_quaternion(q0, omega, k, method, s, out):
             nw, nx, ny, nz = rk4_step(
                 w, x, y, z, a, b, c, a, b, c, a, b, c, s, half, dt, dt2, dt6, two
             )
-        w, x, y, z = unit4(nw, nx, ny, nz, one)
+        r = one / math.sqrt(nw * nw + nx * nx + ny * ny + nz * nz)
+        w, x, y, z = nw * r, nx * r, ny * r, nz * r
         out[i, 0], out[i, 1], out[i, 2], out[i, 3] = w, x, y, z
     return out

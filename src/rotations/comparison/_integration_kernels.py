@@ -11,7 +11,7 @@ import math
 import numpy as np
 
 from .._jit import kernel
-from .._kinematics_kernels import rk4_step, unit4
+from .._kinematics_kernels import rk4_step
 
 __all__ = ["gram_schmidt", "integrate_matrix", "mdot", "rk4_sampled"]
 
@@ -152,6 +152,7 @@ def rk4_sampled(q0, omega, k, s, out):
         nw, nx, ny, nz = rk4_step(
             w, x, y, z, a0, b0, c0, am, bm, cm, a1, b1, c1, s, half, dt, dt2, dt6, two
         )
-        w, x, y, z = unit4(nw, nx, ny, nz, one)
+        r = one / math.sqrt(nw * nw + nx * nx + ny * ny + nz * nz)
+        w, x, y, z = nw * r, nx * r, ny * r, nz * r
         out[i, 0], out[i, 1], out[i, 2], out[i, 3] = w, x, y, z
     return out
