@@ -1,6 +1,6 @@
 """The interpolation explorer of the slerp chapter, in a real browser, against ``rotations``.
 
-The page's script (``book/_static/rotexplore_interp.js``) computes slerp, nlerp, the ZYX Euler
+The page's script (``rotations/_static/rotexplore_interp.js``) computes slerp, nlerp, the ZYX Euler
 lerp and the projected matrix lerp between two orientations set by its sliders. The page also
 carries the same numbers computed by ``rotations`` at build time
 (``rotations.figures.explore_interp.TEST_SETTINGS``); here each setting is fed to the controls

@@ -1,6 +1,6 @@
 """The Euler sequence explorer: any of the 24 sequences, three angle sliders, a rig and E.
 
-On the website a small script served by the site (``book/_static/rotexplore_euler.js``) poses a
+On the website a small script served by the site (``rotations/_static/rotexplore_euler.js``) poses a
 three-ring gimbal rig for the chosen sequence in the shared viewer, and prints the orientation's
 matrix and quaternion and the smallest singular value of the Euler-rate matrix ``E`` (body frame,
 ``ω = E θ̇``), all computed in the page. Its warning near gimbal lock comes from that singular

@@ -16,7 +16,7 @@ shows four aircraft at once, each inside a sphere on which its nose tip leaves a
 Beside them: the angle between the ends, ``q0·q1``, each method's angular speed at ``t`` and its
 path length divided by the angle between the ends, and a plot of the four speeds along ``t``.
 
-The numbers are computed in the page by ``book/_static/rotexplore_interp.js``; the page also
+The numbers are computed in the page by ``rotations/_static/rotexplore_interp.js``; the page also
 carries, as test cases, the same numbers computed here by ``rotations`` at the settings of
 :data:`TEST_SETTINGS`, which the browser test feeds to the controls and compares.
 """
@@ -25,8 +25,6 @@ from __future__ import annotations
 
 import html
 import json
-import os
-from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -50,11 +48,11 @@ from .. import (
     rotate_vectors,
     slerp,
 )
+from .._web import inline_by_default, script_text
 from ..scenes import Scene
 from ..splines import slerp_no_flip
 
 F64 = NDArray[np.float64]
-_SCRIPT = Path(__file__).resolve().parents[3] / "book" / "_static" / "rotexplore_interp.js"
 
 METHODS = ("slerp", "nlerp", "euler", "matrix")
 LABELS = {
@@ -525,9 +523,9 @@ class InterpolationExplorer:
     @staticmethod
     def _inline_script() -> str:
         """The page's script, inlined outside the book build (JupyterLab), as the viewer is."""
-        if os.environ.get("ROTBOOK_BUILD") == "1" or not _SCRIPT.exists():
+        if not inline_by_default():
             return ""
-        return f"<script>{_SCRIPT.read_text()}</script>"
+        return f"<script>{script_text('rotexplore_interp.js')}</script>"
 
     def _repr_html_(self) -> str:
         return self.to_html()

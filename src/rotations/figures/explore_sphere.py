@@ -1,7 +1,7 @@
 """The 3-sphere explorer: unit quaternions in stereographic projection, driven by the reader.
 
 On the website, yaw, pitch and roll sliders (intrinsic ``"ZYX"``, ``R = Rz(yaw) Ry(pitch)
-Rx(roll)``) set an orientation ``q``; a small script served by the site (``book/_static/
+Rx(roll)``) set an orientation ``q``; a small script served by the site (``rotations/_static/
 rotexplore_sphere.js``) projects ``q`` and its antipode ``-q`` from ``-1`` into 3-space,
 ``(w, x, y, z) -> (x, y, z) / (1 + w)`` (:func:`rotations.figures.algebra.stereographic`),
 draws the great circle on which slerp runs from ``q`` to a second, pinned orientation, and turns
@@ -26,18 +26,15 @@ from __future__ import annotations
 
 import html
 import json
-import os
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .. import quaternion_angle_distance, quaternion_from_euler, rotate_vectors, slerp
+from .._web import inline_by_default, script_text
 from ..scenes import Scene
 from .algebra import stereographic
-
-_SCRIPT = Path(__file__).resolve().parents[3] / "book" / "_static" / "rotexplore_sphere.js"
 
 #: Radius of the ball the scene shows; markers beyond it sit on its surface.
 VIEW_RADIUS = 2.0
@@ -401,8 +398,8 @@ class SphereExplorer:
             # Outside the book build (JupyterLab) the page has no site scripts: bring this one.
             + (
                 ""
-                if os.environ.get("ROTBOOK_BUILD") == "1"
-                else f"<script>{_SCRIPT.read_text()}</script>"
+                if not inline_by_default()
+                else f"<script>{script_text('rotexplore_sphere.js')}</script>"
             )
         )
 

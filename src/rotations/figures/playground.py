@@ -1,6 +1,6 @@
 """The rotation playground: yaw, pitch and roll sliders driving the aircraft in a gimbal rig.
 
-On the website the sliders are a small script served by the site (``book/_static/
+On the website the sliders are a small script served by the site (``rotations/_static/
 rotplayground.js``) that poses the meshes in the shared viewer and prints the orientation's
 quaternion and matrix; no kernel is involved. The page also carries test cases computed here,
 by ``rotations``, at build time, which the browser test feeds to the sliders and compares with
