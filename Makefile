@@ -58,7 +58,7 @@ test: setup system-test
 	@# The chapters' code cells are linted too, at their own line numbers (tools/lint_chapters.py).
 	@tools/stage.sh "lint: ruff check, and the chapters' code" \
 		sh -c '$(VENV)/bin/ruff check . && $(PY) tools/lint_chapters.py'
-	@# Spread over the cores (pytest-xdist): on 2 cores, 130 s in one process, 35 s in two.
+	@# Spread over the cores (pytest-xdist): the tests are independent, and most of them compute.
 	@tools/stage.sh "package tests: pytest tests, and the docstrings' examples" \
 		$(PY) -m pytest -q tests $(DOCTESTS) --doctest-modules -m "not notebooks and not browser" -n $(JOBS)
 	@tools/stage.sh "notebooks: every chapter from a fresh kernel" $(PY) -m pytest -q tests -m notebooks
