@@ -17,9 +17,15 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .. import quaternion_conjugate, quaternion_from_axis_angle, quaternion_multiply
+from ..animation import FramePlayer, animate_figure
 from ._style import new_figure
 
-__all__ = ["PLANE_COLORS", "half_angle_planes_figure", "sandwich_halves"]
+__all__ = [
+    "PLANE_COLORS",
+    "half_angle_planes_animation",
+    "half_angle_planes_figure",
+    "sandwich_halves",
+]
 
 # Okabe-Ito colours (safe for the common colour-vision deficiencies); each stage also has its
 # own line style, so the picture reads in grey too.
@@ -113,6 +119,33 @@ def _plane(ax, title: str, xlabel: str, ylabel: str) -> None:
     ax.text(0.06, 1.72, ylabel, fontsize=10, ha="left", va="top")
 
 
+def _draw_planes(fig, left, right, theta: float) -> None:
+    """Draw both planes of :func:`half_angle_planes_figure` for ``theta`` on cleared axes."""
+    left.clear()
+    right.clear()
+    stages = sandwich_halves(theta, [1.0, 0.0, 1.0])
+    fig.suptitle(
+        f"q = cos(θ/2) + sin(θ/2) k with θ = {np.degrees(theta):.0f}°, acting on v = i + k",
+        fontsize=10,
+    )
+    half, up = theta / 2, np.pi / 2
+
+    _plane(left, "the plane that turns", "i", "j")
+    _arc(left, 0.0, half, 0.5, "qv", "+θ/2")
+    _arc(left, half, theta, 1.2, "qvq", "+θ/2")
+    for stage in ("v", "qv", "qvq"):
+        _arrow(left, stages[stage][[1, 2]], stage)
+
+    _plane(right, "the plane that must cancel", "1", "k (axis)")
+    _arc(right, up, up + half, 0.5, "qv", "+θ/2")
+    _arc(right, up + half, up, 1.2, "qvq", "−θ/2")
+    _arrow(right, stages["v"][[0, 3]], "v", lw=4.5)
+    _arrow(right, stages["qvq"][[0, 3]], "qvq", lw=1.8)
+    _arrow(right, stages["qv"][[0, 3]], "qv")
+    right.text(0.17, 0.92, "v and\nq v q*", fontsize=10, color=PLANE_COLORS["qvq"], ha="left",
+               va="top")  # fmt: skip
+
+
 def half_angle_planes_figure(theta: float = np.pi / 2):
     """The sandwich ``q v q*`` for ``v = i + k`` as two half-steps, one panel per plane.
 
@@ -135,29 +168,9 @@ def half_angle_planes_figure(theta: float = np.pi / 2):
 
     if not 0.0 < theta <= np.pi:
         raise ValueError(f"theta must lie in (0, pi] for this picture, got {theta}")
-    stages = sandwich_halves(theta, [1.0, 0.0, 1.0])
     fig = new_figure(5.2, 3.3)
     left, right = fig.subplots(1, 2)
-    fig.suptitle(
-        f"q = cos(θ/2) + sin(θ/2) k with θ = {np.degrees(theta):.0f}°, acting on v = i + k",
-        fontsize=10,
-    )
-    half, up = theta / 2, np.pi / 2
-
-    _plane(left, "the plane that turns", "i", "j")
-    _arc(left, 0.0, half, 0.5, "qv", "+θ/2")
-    _arc(left, half, theta, 1.2, "qvq", "+θ/2")
-    for stage in ("v", "qv", "qvq"):
-        _arrow(left, stages[stage][[1, 2]], stage)
-
-    _plane(right, "the plane that must cancel", "1", "k (axis)")
-    _arc(right, up, up + half, 0.5, "qv", "+θ/2")
-    _arc(right, up + half, up, 1.2, "qvq", "−θ/2")
-    _arrow(right, stages["v"][[0, 3]], "v", lw=4.5)
-    _arrow(right, stages["qvq"][[0, 3]], "qvq", lw=1.8)
-    _arrow(right, stages["qv"][[0, 3]], "qv")
-    right.text(0.17, 0.92, "v and\nq v q*", fontsize=10, color=PLANE_COLORS["qvq"], ha="left",
-               va="top")  # fmt: skip
+    _draw_planes(fig, left, right, theta)
 
     handles = [
         Line2D([], [], color=PLANE_COLORS[s], ls=_STYLES[s], lw=2.2) for s in ("v", "qv", "qvq")
@@ -171,3 +184,42 @@ def half_angle_planes_figure(theta: float = np.pi / 2):
         frameon=False,
     )
     return fig
+
+
+def half_angle_planes_animation(n_frames: int = 31) -> FramePlayer:
+    """:func:`half_angle_planes_figure` as ``θ`` grows from 30° to 180° (``π/6`` to ``π``).
+
+    Parameters
+    ----------
+    n_frames : int
+        Number of frames (at most 60, for a player under about 1 MB); 31 gives steps of 5°.
+
+    Returns
+    -------
+    rotations.animation.FramePlayer
+    """
+    if not 2 <= n_frames <= 60:
+        raise ValueError(f"n_frames must lie in [2, 60], got {n_frames}")
+    thetas = np.linspace(np.pi / 6, np.pi, n_frames)
+    fig = half_angle_planes_figure(thetas[-1])
+    left, right = fig.axes
+    # Lay the figure out once at the final resolution, then freeze the layout (as the other
+    # players do): the frames then differ only in what the panels show.
+    fig.set_dpi(84)
+    fig.canvas.draw()
+    fig.set_layout_engine("none")
+    return animate_figure(
+        fig,
+        lambda i: _draw_planes(fig, left, right, thetas[i]),
+        n_frames,
+        alt="The two panels of the half-angle figure as the turn angle theta grows from 30 "
+        "degrees to 180. Left, in the plane of i and j, the orange dashed arrow q v sits at half "
+        "the angle and the blue arrow q v q* at the full angle. Right, in the plane of 1 and k, "
+        "the orange dashed arrow q v leans over by half the angle while the blue arrow q v q* "
+        "stays on the black arrow v.",
+        caption="Press Play: as θ grows, <i>q v</i> moves at half the speed of <i>q v q*</i> in "
+        "the plane that turns, and leans out and is turned back in the plane that must cancel.",
+        labels=[f"θ = {np.degrees(t):.0f}°" for t in thetas],
+        fps=6,
+        dpi=84,
+    )
