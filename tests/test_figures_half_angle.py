@@ -63,6 +63,6 @@ def test_animation_steps_theta_and_stays_small():
     player = ha.half_angle_planes_animation(4)
     assert player.labels == ["θ = 30°", "θ = 80°", "θ = 130°", "θ = 180°"]
     assert len(player.frames) == 4 and len(set(player.frames)) == 4  # every frame differs
-    assert player.nbytes < 4 * 1_000_000 / 31  # 31 frames stay under 1 MB at this rate
+    assert player.nbytes < 4 * 300_000 / 16  # the 16 default frames stay under 300 KB
     with pytest.raises(ValueError, match="n_frames"):
         ha.half_angle_planes_animation(61)

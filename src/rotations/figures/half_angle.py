@@ -186,13 +186,13 @@ def half_angle_planes_figure(theta: float = np.pi / 2):
     return fig
 
 
-def half_angle_planes_animation(n_frames: int = 31) -> FramePlayer:
+def half_angle_planes_animation(n_frames: int = 16) -> FramePlayer:
     """:func:`half_angle_planes_figure` as ``θ`` grows from 30° to 180° (``π/6`` to ``π``).
 
     Parameters
     ----------
     n_frames : int
-        Number of frames (at most 60, for a player under about 1 MB); 31 gives steps of 5°.
+        Number of frames (at most 60, for a player under about 1 MB); 16 gives steps of 10°.
 
     Returns
     -------
@@ -205,7 +205,7 @@ def half_angle_planes_animation(n_frames: int = 31) -> FramePlayer:
     left, right = fig.axes
     # Lay the figure out once at the final resolution, then freeze the layout (as the other
     # players do): the frames then differ only in what the panels show.
-    fig.set_dpi(84)
+    fig.set_dpi(72)
     fig.canvas.draw()
     fig.set_layout_engine("none")
     return animate_figure(
@@ -220,6 +220,6 @@ def half_angle_planes_animation(n_frames: int = 31) -> FramePlayer:
         caption="Press Play: as θ grows, <i>q v</i> moves at half the speed of <i>q v q*</i> in "
         "the plane that turns, and leans out and is turned back in the plane that must cancel.",
         labels=[f"θ = {np.degrees(t):.0f}°" for t in thetas],
-        fps=6,
-        dpi=84,
+        fps=4,
+        dpi=72,
     )
