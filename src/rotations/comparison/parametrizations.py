@@ -140,6 +140,10 @@ def _turn(axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
     return np.concatenate([np.cos(half)[..., None], np.sin(half)[..., None] * axis], axis=-1)
 
 
+SWEEP_STEP = 1e-3
+"""The sweeps' finite-difference step per unit distance: ``h = SWEEP_STEP * d``."""
+
+
 def sweeps(
     distances: np.ndarray | None = None, n_random: int = 12, seed: int = 0
 ) -> list[ParamSweep]:
@@ -193,10 +197,10 @@ def sweeps(
                 outer = rng.uniform(-np.pi, np.pi, (n_random, 2))
                 ang = np.stack([outer[:, 0], np.full(n_random, np.pi / 2 - d), outer[:, 1]], 1)
                 q = quaternion_from_euler(ang, "ZYX")
-                a, _ = conditioning(f, q, 1e-3 * d, (0, 2))
+                a, _ = conditioning(f, q, SWEEP_STEP * d, (0, 2))
             else:
                 q = _turn(axes(n_random), np.full(n_random, angle_of(d)))
-                a, _ = conditioning(f, q, 1e-3 * d)
+                a, _ = conditioning(f, q, SWEEP_STEP * d)
             amp.append(np.median(a))
         angle = None if angle_of is None else np.array([angle_of(d) for d in distances])
         if pred_name is not None and angle is not None:
