@@ -38,6 +38,16 @@ def test_public_names_exported() -> None:
         assert hasattr(rs, name), name
 
 
+@pytest.mark.parametrize("module", ["estimation", "kinematics", "parametrizations", "splines"])
+def test_chapter_modules_reexported(module: str) -> None:
+    import importlib
+
+    mod = importlib.import_module(f"rotations.symbolic.{module}")
+    for name in mod.__all__:
+        assert name in rs.__all__, f"{module}.{name} not in rotations.symbolic.__all__"
+        assert getattr(rs, name) is getattr(mod, name), f"{module}.{name} is shadowed"
+
+
 def test_lambdify_array_shapes_and_broadcasting() -> None:
     x, y = sp.symbols("x y")
     f = rs.lambdify_array(sp.Matrix([[x, 1], [0, y]]), (x,), (y,))
