@@ -18,49 +18,6 @@ _METHOD_COLORS = {
 _SWEEP_COLORS = ["#c44e52", "#8172b3", "#937860", "#55a868", "#4c72b0"]
 
 
-def timing_figure(one: Mapping, large: Mapping, n_large: int, predictions: Mapping | None = None):
-    """Time of each candidate over the matrix's, at N = 1 and at large N, one bar per candidate.
-
-    Parameters
-    ----------
-    one, large : mapping
-        Group name to :class:`~rotations.comparison.timing.SideBySide` with a ``"matrix"``
-        candidate (groups ``compose``, ``rotate one vector each``, ``rotate many points``).
-    n_large : int
-        The large N (for the title).
-    predictions : mapping, optional
-        ``(group, candidate)`` to the ratio arithmetic counts predict (drawn as a tick).
-
-    Returns
-    -------
-    matplotlib.figure.Figure
-    """
-    predictions = predictions or {}
-    groups = [g for g in ("compose", "rotate one vector each", "rotate many points") if g in large]
-    labels, keys = [], []
-    for g in groups:
-        for c in large[g].seconds:
-            if c != "matrix":
-                labels.append(f"{g}: {c}")
-                keys.append((g, c))
-    fig = new_figure(7.6, 0.42 * len(keys) + 1.4)
-    axes = fig.subplots(1, 2, sharey=True)
-    y = np.arange(len(keys))
-    for ax, res, title in ((axes[0], one, "N = 1"), (axes[1], large, f"N = {n_large:,}")):
-        ratios = [res[g].ratio(c, "matrix") for g, c in keys]
-        ax.barh(y, ratios, color=["#4c72b0" if "quaternion" in c else "#c44e52" for _, c in keys])
-        for yi, k in zip(y, keys, strict=True):
-            if k in predictions and res is large:
-                ax.plot([predictions[k]] * 2, [yi - 0.4, yi + 0.4], color="k", lw=2)
-        ax.axvline(1.0, color="0.3", lw=1)
-        ax.set_xscale("log")
-        ax.set_title(title)
-        ax.set_xlabel("time / time of the matrix")
-    axes[0].set_yticks(y, labels, fontsize=8)
-    axes[0].invert_yaxis()
-    return fig
-
-
 def drift_figure(result):
     """Orthogonality error of matrix chains and norm error of quaternion chains against steps.
 
