@@ -37,6 +37,11 @@ ARGS = [
 
 pytestmark = pytest.mark.browser
 
+#: An init script that makes every request for a WebGL context fail (a browser without WebGL).
+NO_WEBGL = """(() => { const get = HTMLCanvasElement.prototype.getContext;
+  HTMLCanvasElement.prototype.getContext = function (kind, ...rest) {
+    return /webgl/.test(kind) ? null : get.call(this, kind, ...rest); }; })()"""
+
 
 def _pages() -> list[str]:
     if not SITE.is_dir():
@@ -608,12 +613,7 @@ def test_playground_numbers_without_webgl(server, browser):
     pages = [p for p in PAGES if "playground" in p]
     assert pages, "no playground page in the site"
     context = browser.new_context(viewport={"width": 1280, "height": 900})
-    # A browser without WebGL 2: every request for a WebGL context fails.
-    context.add_init_script(
-        """(() => { const get = HTMLCanvasElement.prototype.getContext;
-             HTMLCanvasElement.prototype.getContext = function (kind, ...rest) {
-               return /webgl/.test(kind) ? null : get.call(this, kind, ...rest); }; })()"""
-    )
+    context.add_init_script(NO_WEBGL)
     page = context.new_page()
     watch = PageWatch(page, server)
     page.goto(server + pages[0], wait_until="load")

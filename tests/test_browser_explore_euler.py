@@ -13,7 +13,8 @@ import json
 
 import numpy as np
 import pytest
-from test_browser import PAGES, SITE, PageWatch, _image, browser, server  # noqa: F401
+from browser_explorers import open_explorer, ready_scene
+from test_browser import PAGES, SITE, _image, browser, server  # noqa: F401
 
 from rotations import matrix_from_quaternion
 from rotations.figures import explore_euler as ee
@@ -59,25 +60,7 @@ MODELS = """root => {
 def _open(browser, server, **context_args):  # noqa: F811
     if PAGE not in PAGES:
         pytest.fail(f"{PAGE} is not in the site at {SITE}", pytrace=False)
-    context = browser.new_context(viewport={"width": 1280, "height": 900}, **context_args)
-    page = context.new_page()
-    watch = PageWatch(page, server)
-    page.goto(server + PAGE, wait_until="load")
-    root = page.locator(".rot-euler-explorer")
-    return context, page, watch, root
-
-
-def _live(page, root):
-    """Wait for the explorer's script and for its scene to be set up."""
-    page.wait_for_function("e => e.dataset.ready === '1'", arg=root.element_handle())
-    scene = root.locator(".rot-scene")
-    scene.scroll_into_view_if_needed()
-    page.wait_for_function(
-        "e => e.dataset.ready === '1' || e.dataset.ready === 'nogl' || e.dataset.error",
-        arg=scene.element_handle(),
-    )
-    assert not scene.get_attribute("data-error"), scene.get_attribute("data-error")
-    return scene
+    return open_explorer(browser, server, PAGE, ".rot-euler-explorer", **context_args)
 
 
 def _set(page, root, seq, degrees):
@@ -91,7 +74,7 @@ def _shot(root):
 def test_explorer_matches_rotations(server, browser):  # noqa: F811
     """At every build-time setting the page shows what rotations computes, to 1e-9."""
     context, page, watch, root = _open(browser, server)
-    _live(page, root)
+    ready_scene(page, root)
     cases = json.loads(root.get_attribute("data-cases"))
     assert len(cases) >= 20
     options = root.locator("select[name=sequence] option").evaluate_all(
@@ -148,7 +131,7 @@ def test_explorer_matches_rotations(server, browser):  # noqa: F811
 
 def test_every_control_changes_the_picture(server, browser):  # noqa: F811
     context, page, watch, root = _open(browser, server)
-    _live(page, root)
+    ready_scene(page, root)
     _set(page, root, "ZYX", (20, 30, 40))
     steps = [("select", "XZX"), ("angle0", "-60"), ("angle1", "75"), ("angle2", "150")]
     for name, value in steps:
@@ -172,7 +155,7 @@ def test_every_control_changes_the_picture(server, browser):  # noqa: F811
 def test_keyboard_drives_the_explorer(server, browser):  # noqa: F811
     """Sliders and the select box by keyboard; arrow keys on the scene turn the view."""
     context, page, watch, root = _open(browser, server)
-    _live(page, root)
+    ready_scene(page, root)
     _set(page, root, "ZYX", (0, 89, 0))
     assert page.evaluate(READ, root.element_handle())["state"] == "near"
     pitch = root.locator("input[name=angle1]")
@@ -202,7 +185,7 @@ def test_keyboard_drives_the_explorer(server, browser):  # noqa: F811
 
 def test_one_polite_announcement_per_change(server, browser):  # noqa: F811
     context, page, watch, root = _open(browser, server)
-    _live(page, root)
+    ready_scene(page, root)
     live = root.locator(".rot-ee-live")
     assert live.get_attribute("aria-live") == "polite"
     assert root.locator("[aria-live]").count() == 1
@@ -224,19 +207,8 @@ def test_one_polite_announcement_per_change(server, browser):  # noqa: F811
 
 def test_explorer_without_webgl(server, browser):  # noqa: F811
     """No WebGL: the still picture stays and the numbers still follow the controls."""
-    if PAGE not in PAGES:
-        pytest.fail(f"{PAGE} is not in the site at {SITE}", pytrace=False)
-    context = browser.new_context(viewport={"width": 1280, "height": 900})
-    context.add_init_script(
-        """(() => { const get = HTMLCanvasElement.prototype.getContext;
-             HTMLCanvasElement.prototype.getContext = function (kind, ...rest) {
-               return /webgl/.test(kind) ? null : get.call(this, kind, ...rest); }; })()"""
-    )
-    page = context.new_page()
-    watch = PageWatch(page, server)
-    page.goto(server + PAGE, wait_until="load")
-    root = page.locator(".rot-euler-explorer")
-    scene = _live(page, root)
+    context, page, watch, root = _open(browser, server, webgl=False)
+    scene = ready_scene(page, root)
     assert scene.get_attribute("data-ready") == "nogl"
     _set(page, root, "zxz", (10, 0, 20))
     shown = page.evaluate(READ, root.element_handle())
@@ -264,7 +236,7 @@ def test_explorer_without_javascript(server, browser):  # noqa: F811
 def test_page_and_scene_weight(server, browser):  # noqa: F811
     """The chapter with the explorer within 3 MB in all, the explorer's scene data within 300 KB."""
     context, page, watch, root = _open(browser, server)
-    _live(page, root)
+    ready_scene(page, root)
     page.wait_for_load_state("networkidle")
     scene_bytes = root.locator(".rot-scene script[type='application/json']").evaluate(
         "e => new TextEncoder().encode(e.textContent).length"

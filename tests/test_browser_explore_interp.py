@@ -18,7 +18,8 @@ import json
 import numpy as np
 import pytest
 import test_browser as tb
-from test_browser import BUDGET, PAGES, SITE, PageWatch, _image
+from browser_explorers import open_explorer, ready_scene
+from test_browser import BUDGET, PAGES, SITE, _image
 
 from rotations.figures.explore_interp import BROWSER_TOL, METHODS
 
@@ -74,24 +75,7 @@ READ_JS = """root => {
 
 
 def _open(browser, server, **context_args):
-    context = browser.new_context(viewport={"width": 1280, "height": 900}, **context_args)
-    page = context.new_page()
-    watch = PageWatch(page, server)
-    page.goto(server + _explorer_page(), wait_until="load")
-    root = page.locator(".rot-explore-interp")
-    return context, page, watch, root
-
-
-def _ready(page, root):
-    page.wait_for_function("e => e.dataset.ready === '1'", arg=root.element_handle())
-    scene = root.locator(".rot-scene")
-    scene.scroll_into_view_if_needed()
-    page.wait_for_function(
-        "e => e.dataset.ready === '1' || e.dataset.ready === 'nogl' || e.dataset.error",
-        arg=scene.element_handle(),
-    )
-    assert not scene.get_attribute("data-error"), scene.get_attribute("data-error")
-    return scene
+    return open_explorer(browser, server, _explorer_page(), ".rot-explore-interp", **context_args)
 
 
 def _close(a, b, what):
@@ -104,7 +88,7 @@ def _close(a, b, what):
 def test_explorer_matches_rotations(server, browser):
     """At every setting the page carries, its numbers are the ones rotations computed."""
     context, page, watch, root = _open(browser, server)
-    _ready(page, root)
+    ready_scene(page, root)
     cases = json.loads(root.get_attribute("data-cases"))
     # Before any control is touched, each aircraft sits at its place in the grid.
     meta = json.loads(root.get_attribute("data-meta"))
@@ -162,7 +146,7 @@ def _changed(a, b):
 
 def test_every_control_changes_the_picture(server, browser):
     context, page, watch, root = _open(browser, server)
-    _ready(page, root)
+    ready_scene(page, root)
     default = json.loads(root.get_attribute("data-cases"))[0]
     moves = {
         "start-yaw": 60, "start-pitch": -40, "start-roll": 80,
@@ -201,7 +185,7 @@ def test_every_control_changes_the_picture(server, browser):
 def test_explorer_by_keyboard(server, browser):
     """Sliders by arrow keys; arrow keys on the scene turn the view, Shift + arrows the end pose."""
     context, page, watch, root = _open(browser, server)
-    _ready(page, root)
+    ready_scene(page, root)
     ends = 'input[name^="end-"]'
 
     def end_values():
@@ -254,7 +238,7 @@ def test_explorer_by_keyboard(server, browser):
 
 def test_live_region_speaks_once_per_change(server, browser):
     context, page, watch, root = _open(browser, server)
-    _ready(page, root)
+    ready_scene(page, root)
     live = root.locator(".rot-xi-live")
     assert live.get_attribute("aria-live") == "polite"
     assert root.locator("[aria-live]").count() == 1, "more than one live region"
@@ -285,17 +269,8 @@ def test_live_region_speaks_once_per_change(server, browser):
 
 def test_explorer_without_webgl(server, browser):
     """Without WebGL the still picture stays and the numbers still follow the controls."""
-    context = browser.new_context(viewport={"width": 1280, "height": 900})
-    context.add_init_script(
-        """(() => { const get = HTMLCanvasElement.prototype.getContext;
-             HTMLCanvasElement.prototype.getContext = function (kind, ...rest) {
-               return /webgl/.test(kind) ? null : get.call(this, kind, ...rest); }; })()"""
-    )
-    page = context.new_page()
-    watch = PageWatch(page, server)
-    page.goto(server + _explorer_page(), wait_until="load")
-    root = page.locator(".rot-explore-interp")
-    scene = _ready(page, root)
+    context, page, watch, root = _open(browser, server, webgl=False)
+    scene = ready_scene(page, root)
     assert scene.get_attribute("data-ready") == "nogl"
     case = next(c for c in json.loads(root.get_attribute("data-cases")) if c["dot"] < 0)
     page.evaluate(SET_JS, [root.element_handle(), case])

@@ -15,7 +15,8 @@ import json
 
 import numpy as np
 import pytest
-from test_browser import BUDGET, PAGES, SITE, PageWatch, _image, browser, server  # noqa: F401
+from browser_explorers import open_explorer, ready_scene
+from test_browser import BUDGET, PAGES, SITE, _image, browser, server  # noqa: F401
 
 import rotations as rt
 from rotations.figures import explore_sphere as ex
@@ -38,11 +39,9 @@ def _close(a, b) -> bool:
 
 
 def _open(browser, server, **context):  # noqa: F811
-    ctx = browser.new_context(viewport={"width": 1280, "height": 900}, **context)
-    page = ctx.new_page()
-    watch = PageWatch(page, server)
-    page.goto(server + _page_name(), wait_until="load")
-    root = page.locator(".rot-sphere-explorer")
+    ctx, page, watch, root = open_explorer(
+        browser, server, _page_name(), ".rot-sphere-explorer", **context
+    )
     root.scroll_into_view_if_needed()
     page.wait_for_function("e => e.dataset.ready === '1'", arg=root.element_handle())
     return ctx, page, watch, root
@@ -62,17 +61,6 @@ def _set(page, root, degrees, pin=None):
         root.locator(".rot-sx-pin").click()
     page.evaluate(script, [root.element_handle(), list(degrees)])
     return json.loads(root.get_attribute("data-state"))
-
-
-def _ready_scene(page, root):
-    scene = root.locator(".rot-scene")
-    scene.scroll_into_view_if_needed()
-    page.wait_for_function(
-        "e => e.dataset.ready === '1' || e.dataset.ready === 'nogl' || e.dataset.error",
-        arg=scene.element_handle(),
-    )
-    assert not scene.get_attribute("data-error"), scene.get_attribute("data-error")
-    return scene
 
 
 def _compare(shown, case):
@@ -135,7 +123,7 @@ def test_reference_cases_are_rotations():
 def test_explorer_matches_rotations(server, browser):  # noqa: F811
     """At every reference setting the page shows what rotations computes, and the picture moves."""
     ctx, page, watch, root = _open(browser, server)
-    _ready_scene(page, root)
+    ready_scene(page, root)
     embedded = json.loads(root.get_attribute("data-cases"))
     cases = ex.reference_cases()
     assert len(embedded) == len(cases) >= 20
@@ -182,7 +170,7 @@ def test_near_minus_one(server, browser, degrees):  # noqa: F811
 
 def test_each_control_changes_the_picture(server, browser):  # noqa: F811
     ctx, page, watch, root = _open(browser, server)
-    _ready_scene(page, root)
+    ready_scene(page, root)
     canvas = root.locator("canvas")
     problems = []
     start = list(ex.INITIAL)
@@ -213,7 +201,7 @@ def test_each_control_changes_the_picture(server, browser):  # noqa: F811
 def test_keyboard(server, browser):  # noqa: F811
     """Arrow keys on the scene turn the orientation; Shift + arrow turns the view; sliders work."""
     ctx, page, watch, root = _open(browser, server)
-    scene = _ready_scene(page, root)
+    scene = ready_scene(page, root)
     canvas = scene.locator("canvas")
     canvas.focus()
     value = {k: lambda k=k: float(root.locator(f"input[name={k}]").input_value()) for k in
@@ -296,18 +284,8 @@ def test_initial_description_matches_python(server, browser):  # noqa: F811
 
 def test_without_webgl(server, browser):  # noqa: F811
     """Without WebGL the still picture stays, and the numbers and words still follow."""
-    init = """(() => { const get = HTMLCanvasElement.prototype.getContext;
-        HTMLCanvasElement.prototype.getContext = function (kind, ...rest) {
-          return /webgl/.test(kind) ? null : get.call(this, kind, ...rest); }; })()"""
-    ctx = browser.new_context(viewport={"width": 1280, "height": 900})
-    ctx.add_init_script(init)
-    page = ctx.new_page()
-    watch = PageWatch(page, server)
-    page.goto(server + _page_name(), wait_until="load")
-    root = page.locator(".rot-sphere-explorer")
-    root.scroll_into_view_if_needed()
-    page.wait_for_function("e => e.dataset.ready === '1'", arg=root.element_handle())
-    scene = _ready_scene(page, root)
+    ctx, page, watch, root = _open(browser, server, webgl=False)
+    scene = ready_scene(page, root)
     assert scene.get_attribute("data-ready") == "nogl"
     shown = _set(page, root, (180, 0, 0))
     still = scene.locator("img.rot-scene-still")

@@ -8,7 +8,7 @@ The scripts are package data: every ``*.js`` file in the package's ``_static`` d
 found with :mod:`importlib.resources`, so they are there in any install of ``rotations``
 (editable or not). The book's Sphinx extension serves the same directory, so the site and the
 package use one copy of each script. Outside the book build (JupyterLab) a figure carries its
-script inline.
+script inline, after the shared modules it uses (:data:`SHARED`).
 """
 
 from __future__ import annotations
@@ -16,6 +16,7 @@ from __future__ import annotations
 import html
 import json
 import os
+import re
 from collections.abc import Sequence
 from importlib import resources
 from importlib.resources.abc import Traversable
@@ -23,6 +24,11 @@ from typing import Any
 
 #: Package directory that holds the book's scripts.
 STATIC = "_static"
+
+#: The shared modules, by file name, and the global each defines. Their names sort before every
+#: other script's, so the site (which loads the scripts in file-name order) defines them first;
+#: :func:`inline_html` puts them ahead of the script that uses them.
+SHARED = {"rotbook-live.js": "RotLive", "rotbook-math.js": "RotMath"}
 
 
 def static_files() -> Traversable:
@@ -41,6 +47,28 @@ def script_text(name: str) -> str:
     if name not in names:
         raise ValueError(f"script must be one of {names}, got {name!r}")
     return (static_files() / name).read_text(encoding="utf-8")
+
+
+def scripts_for(name: str) -> list[str]:
+    """The scripts that ``name`` needs, in load order: the shared modules it names, then itself.
+
+    A script needs a shared module when its text names the module's global (``RotMath``, say).
+    """
+    text = script_text(name)
+    needed = [
+        module
+        for module, global_name in SHARED.items()
+        if module != name and re.search(rf"\b{global_name}\b", text)
+    ]
+    return [*needed, name]
+
+
+def inline_html(name: str) -> str:
+    """``<script>`` elements carrying the script ``name`` inline, after the shared modules it uses.
+
+    A shared module defines its global only once, so a page may carry it more than once.
+    """
+    return "".join(f"<script>{script_text(n)}</script>" for n in scripts_for(name))
 
 
 def inline_by_default() -> bool:
@@ -95,13 +123,13 @@ def figure_html(
     script : str
         File name of the package script that runs the figure.
     inline : bool, optional
-        Whether to carry the script inline; :func:`inline_by_default` if omitted.
+        Whether to carry the script inline (after the shared modules it uses, see
+        :func:`inline_html`); :func:`inline_by_default` if omitted.
     style : str
         Inline CSS of the figure element.
     """
     if inline is None:
         inline = inline_by_default()
-    text = script_text(script) if inline else ""
     payload = json.dumps(data, separators=(",", ":")).replace("</", "<\\/")
     attrs = f' style="{style}"' if style else ""
     parts = [
@@ -113,5 +141,5 @@ def figure_html(
         "</figure>",
     ]
     if inline:
-        parts.append(f"<script>{text}</script>")
+        parts.append(inline_html(script))
     return "".join(parts)

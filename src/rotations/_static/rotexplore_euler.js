@@ -6,7 +6,8 @@
  * Euler-rate matrix E (body frame, omega = E (rates)), all computed here, in the page. The
  * warning near gimbal lock comes from that singular value; no lock angle is known to the script.
  *
- * Self-contained (no network). Conventions of the book: intrinsic "ABC" is
+ * No network; the arithmetic is rotbook-math.js (window.RotMath), the live region and number
+ * formats rotbook-live.js (window.RotLive), both loaded first. Conventions of the book: intrinsic "ABC" is
  * q = qA(a) qB(b) qC(c), extrinsic "abc" is q = qc(c) qb(b) qa(a); Hamilton product, scalar
  * first (w, x, y, z), w >= 0 shown; R acts on column vectors. The rig of "ABC": the outer ring
  * turns about the world A axis by a, the middle ring about the outer ring's B axis by b, the
@@ -17,39 +18,21 @@
   "use strict";
 
   const DEG = Math.PI / 180;
-  const UNIT = { x: [1, 0, 0], y: [0, 1, 0], z: [0, 0, 1] };
   const INDEX = { x: 0, y: 1, z: 2 };
   const RINGS = ["outer", "middle", "inner"];
 
   /** The rig's ring axes, outer to inner, and which angle each one takes. */
-  function rig(seq) {
-    if (!/^([XYZ]{3}|[xyz]{3})$/.test(seq) || seq[0] === seq[1] || seq[1] === seq[2])
-      throw new Error(`rotexplore_euler: not an Euler sequence: ${seq}`);
-    const lower = seq.toLowerCase();
-    if (seq === seq.toUpperCase()) return { axes: lower.split(""), order: [0, 1, 2], intrinsic: true };
-    return { axes: lower.split("").reverse(), order: [2, 1, 0], intrinsic: false };
-  }
-
-  function canonical(q) {
-    // As rotations.quaternion_from_euler returns it: w >= 0, and for w == 0 the first
-    // non-zero component positive.
-    const first = q.find((c) => c !== 0) || 0;
-    return q[0] < 0 || (q[0] === 0 && first < 0) ? q.map((c) => -c) : q;
-  }
+  const rig = (seq) => window.RotMath.eulerRig(seq);
 
   /** Quaternion, matrix and the pose of each ring's frame for angles (radians). */
   function orientation(seq, angles) {
-    const V = window.RotViewer;
-    const r = rig(seq);
+    const M = window.RotMath;
+    const poses = M.eulerFrames(seq, angles);
     const frames = {};
-    let pose = null;
-    r.axes.forEach((axis, k) => {
-      const turn = V.qaxis(UNIT[axis], angles[r.order[k]]);
-      pose = pose ? V.qmul(pose, turn) : turn;
-      frames[RINGS[k]] = pose;
-    });
-    const q = canonical(frames.inner.slice());
-    return { q, R: V.qmat3(q), frames };
+    RINGS.forEach((ring, k) => (frames[ring] = poses[k]));
+    // As rotations.quaternion_from_euler returns it (rotations.conventions.CANONICAL_SIGN).
+    const q = M.canonical(frames.inner);
+    return { q, R: M.qmat3(q), frames };
   }
 
   // Elementary rotation about axis k (0, 1, 2), row-major 3x3, as rotations builds it.
@@ -126,10 +109,6 @@
     return c.map((v) => Math.hypot(v[0], v[1], v[2])).sort((x, y) => y - x);
   }
 
-  function fmt(x) {
-    const s = (Math.abs(x) < 5e-13 ? 0 : x).toFixed(4);
-    return s === "-0.0000" ? "0.0000" : s;
-  }
   function sigmaText(x) {
     return x < 1e-4 ? (x < 1e-13 ? "0 (to rounding)" : x.toExponential(2)) : x.toFixed(4);
   }
@@ -159,20 +138,8 @@
 
     // One polite announcement per change, after the controls come to rest (the visible
     // readouts stay silent).
-    const live = document.createElement("p");
-    live.className = "rot-visually-hidden rot-ee-live";
-    live.setAttribute("aria-live", "polite");
-    root.appendChild(live);
-    let speakTimer = null;
-    function announce(text) {
-      clearTimeout(speakTimer);
-      speakTimer = setTimeout(() => {
-        if (live.textContent !== text) {
-          live.textContent = text;
-          root.dataset.announcements = String((Number(root.dataset.announcements) || 0) + 1);
-        }
-      }, 700);
-    }
+    const L = window.RotLive;
+    const announce = L.announcer(root, "rot-ee-live", false);
 
     function describe(seq, r, degrees) {
       const kind = r.intrinsic ? "Intrinsic" : "Extrinsic";
@@ -203,10 +170,10 @@
       });
       const viewer = sceneEl && sceneEl.rotViewer;
       if (viewer && viewer.gl) {
-        const V = window.RotViewer;
+        const M = window.RotMath;
         const mounts = config.mounts[seq];
         RINGS.forEach((ring, k) => {
-          const pose = V.qmul(o.frames[ring], mounts[ring]);
+          const pose = M.qmul(o.frames[ring], mounts[ring]);
           viewer.setPose(ring, pose);
           viewer.setPose(`${ring}:axis`, pose);
           // Each ring in the colour of the axis it turns about (the viewer's mesh colour).
@@ -218,9 +185,9 @@
         viewer.draw();
       }
       out.angles.textContent = `${seq}: ` + degrees.map((d, k) => `angle ${k + 1} = ${d}°`).join(", ");
-      out.q.textContent = `(${o.q.map(fmt).join(", ")})`;
+      out.q.textContent = L.list(o.q);
       out.q.dataset.value = JSON.stringify(o.q);
-      const rows = [0, 1, 2].map((i) => o.R.slice(3 * i, 3 * i + 3).map(fmt).join("  "));
+      const rows = L.matrixRows(o.R);
       out.R.textContent = rows.join("\n");
       out.R.dataset.value = JSON.stringify(o.R);
       out.sigma.textContent = sigmaText(sigma);
@@ -240,12 +207,10 @@
             `turn of the aircraft needs angle rates more than ${1 / config.warn} times its own rate.`
           : `Away from lock: the smallest singular value of E is at least ${config.warn}.`;
       out.description.textContent = describe(seq, r, degrees);
-      root.dataset.updates = String((Number(root.dataset.updates) || 0) + 1);
-      if (event) {
-        const matrix = rows.map((row) => row.replace(/ +/g, ", ")).join("; ");
+      L.counted(root);
+      if (event)
         announce(`${out.angles.textContent}. Quaternion ${out.q.textContent}. Matrix rows: ` +
-          `${matrix}. Smallest singular value of E ${out.sigma.textContent}. ${out.warning.textContent}`);
-      }
+          `${L.spokenRows(rows)}. Smallest singular value of E ${out.sigma.textContent}. ${out.warning.textContent}`);
     }
 
     for (const s of sliders) s.addEventListener("input", update);
@@ -263,14 +228,6 @@
     return true;
   }
 
-  function mountAll() {
-    document.querySelectorAll(".rot-euler-explorer:not([data-ready])").forEach((root) => {
-      // rotviewer.js (its quaternion helpers) may run after this script: wait for it.
-      const attempt = () => (window.RotViewer ? mount(root) : setTimeout(attempt, 50));
-      attempt();
-    });
-  }
+  const mountAll = window.RotLive.start(".rot-euler-explorer", mount);
   window.RotExploreEuler = { mountAll, orientation, rateMatrix, singularValues, rig };
-  if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", mountAll);
-  else mountAll();
 })();

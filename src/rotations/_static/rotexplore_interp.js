@@ -7,7 +7,8 @@
  * them are computed here and checked in the browser test against `rotations`
  * (src/rotations/figures/explore_interp.py computes the same at build time).
  *
- * Self-contained (no network). Conventions of the book: Hamilton product, scalar first
+ * No network; the arithmetic is rotbook-math.js (window.RotMath), the live region and number
+ * formats rotbook-live.js (window.RotLive), both loaded first. Conventions of the book: Hamilton product, scalar first
  * (w, x, y, z), active rotations R p, radians inside (degrees only on the sliders).
  * Shift + drag on the scene (or Shift + arrow keys) turns the end orientation, as an arcball
  * about the screen axis perpendicular to the drag; a plain drag turns the camera.
@@ -19,76 +20,12 @@
   const METHODS = ["slerp", "nlerp", "euler", "matrix"];
   const LABELS = { slerp: "slerp", nlerp: "nlerp", euler: "Euler ZYX lerp", matrix: "matrix lerp" };
 
-  // ---- quaternion helpers (scalar first, Hamilton) ----
-  function qmul(a, b) {
-    return [
-      a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
-      a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
-      a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
-      a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0],
-    ];
-  }
-  const conj = (q) => [q[0], -q[1], -q[2], -q[3]];
-  const dot4 = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
-  const scale4 = (q, s) => [q[0] * s, q[1] * s, q[2] * s, q[3] * s];
-  const norm4 = (q) => Math.sqrt(dot4(q, q));
-  function qaxis(axis, angle) {
-    const n = Math.hypot(axis[0], axis[1], axis[2]);
-    if (n === 0) return [1, 0, 0, 0];
-    const s = Math.sin(angle / 2) / n;
-    return [Math.cos(angle / 2), axis[0] * s, axis[1] * s, axis[2] * s];
-  }
-  function canonical(q) {
-    for (const c of q) {
-      if (c > 0) return q;
-      if (c < 0) return scale4(q, -1);
-    }
-    return q;
-  }
-  // q = qz(yaw) qy(pitch) qx(roll), sign as rotations.quaternion_from_euler: w >= 0, and for a
-  // half turn (w = 0) the first non-zero component positive.
-  function fromZYX(a) {
-    const q = qmul(qmul(qaxis([0, 0, 1], a[0]), qaxis([0, 1, 0], a[1])), qaxis([1, 0, 0], a[2]));
-    return canonical(q);
-  }
+  // ---- quaternion helpers (scalar first, Hamilton): rotbook-math.js ----
+  const { qmul, conj, dot4, scale4, norm4, qaxis, fromZYX, toZYX, qlog, qexp, angleDistance } = window.RotMath;
   // Body x (the nose) of q: the first column of R(q).
   function nose(q) {
-    const [w, x, y, z] = q;
-    return [1 - 2 * (y * y + z * z), 2 * (x * y + w * z), 2 * (x * z - w * y)];
-  }
-  // Angle of the rotation between two unit quaternions, as rotations.quaternion_angle_distance:
-  // 4 atan2(|a - σb|, |a + σb|).
-  function angleDistance(a, b) {
-    const s = dot4(a, b) < 0 ? -1 : 1;
-    let d = 0;
-    let p = 0;
-    for (let i = 0; i < 4; i++) {
-      d += (a[i] - s * b[i]) ** 2;
-      p += (a[i] + s * b[i]) ** 2;
-    }
-    return 4 * Math.atan2(Math.sqrt(d), Math.sqrt(p));
-  }
-  // Principal logarithm phi n (|phi| <= pi) of a unit quaternion, as rotations.quaternion_log.
-  function qlog(q) {
-    const s = Math.hypot(q[1], q[2], q[3]);
-    const phi = Math.atan2(s, q[0]);
-    if (s === 0) return q[0] < 0 ? [Math.PI, 0, 0] : [0, 0, 0];
-    return [q[1] * (phi / s), q[2] * (phi / s), q[3] * (phi / s)];
-  }
-  function qexp(v) {
-    const phi = Math.hypot(v[0], v[1], v[2]);
-    const k = phi === 0 ? 1 : Math.sin(phi) / phi;
-    return [Math.cos(phi), v[0] * k, v[1] * k, v[2] * k];
-  }
-  // Yaw, pitch, roll (intrinsic ZYX) of a unit quaternion, from its matrix.
-  function toZYX(q) {
-    const [w, x, y, z] = q;
-    const r00 = 1 - 2 * (y * y + z * z);
-    const r10 = 2 * (x * y + w * z);
-    const r20 = 2 * (x * z - w * y);
-    const r21 = 2 * (y * z + w * x);
-    const r22 = 1 - 2 * (x * x + y * y);
-    return [Math.atan2(r10, r00), Math.asin(Math.max(-1, Math.min(1, -r20))), Math.atan2(r21, r22)];
+    const R = window.RotMath.qmat3(q);
+    return [R[0], R[3], R[6]];
   }
 
   // ---- the four interpolations ----
@@ -108,25 +45,7 @@
 
   function slerpAt(S, t) {
     if (S.longWay) return qmul(S.q0, qexp(scale3(S.logTarget, t))); // q0 (q0* q1')^t
-    const a = S.q0;
-    const b = S.target;
-    let dd = 0;
-    let ss = 0;
-    for (let i = 0; i < 4; i++) {
-      dd += (a[i] - b[i]) ** 2;
-      ss += (a[i] + b[i]) ** 2;
-    }
-    const chord = Math.sqrt(dd);
-    const other = Math.sqrt(ss);
-    const omega = 2 * Math.atan2(chord, other);
-    const sinO = (chord * other) / 2;
-    let wa = 1 - t;
-    let wb = t;
-    if (sinO !== 0) {
-      wa = Math.sin((1 - t) * omega) / sinO;
-      wb = Math.sin(t * omega) / sinO;
-    }
-    return [0, 1, 2, 3].map((i) => wa * a[i] + wb * b[i]);
+    return window.RotMath.slerp(S.q0, S.target, t);
   }
   const scale3 = (v, s) => [v[0] * s, v[1] * s, v[2] * s];
 
@@ -211,11 +130,7 @@
     return total;
   }
 
-  function fmt(x, digits) {
-    if (x === null || x === undefined || !isFinite(x)) return "undefined";
-    const s = (Math.abs(x) < 5e-13 ? 0 : x).toFixed(digits);
-    return /^-0\.0*$/.test(s) ? s.slice(1) : s;
-  }
+  const fmt = (x, digits) => window.RotLive.fixed(x, digits);
   const quatText = (q) => (q === null ? "undefined" : `(${q.map((c) => fmt(c, 4)).join(", ")})`);
 
   // ---- the page ----
@@ -233,18 +148,8 @@
     const geom = { W: box.width, H: box.height, L: 44, B: 30, T: 10, R: 8 };
 
     // One polite announcement per change, after the controls come to rest.
-    for (const el of root.querySelectorAll("[aria-live]")) el.removeAttribute("aria-live");
-    const live = document.createElement("p");
-    live.className = "rot-visually-hidden rot-xi-live";
-    live.setAttribute("aria-live", "polite");
-    root.appendChild(live);
-    let speakTimer = null;
-    function announce(text) {
-      clearTimeout(speakTimer);
-      speakTimer = setTimeout(() => {
-        if (live.textContent !== text) live.textContent = text;
-      }, 700);
-    }
+    const Live = window.RotLive;
+    const announce = Live.announcer(root, "rot-xi-live", true);
 
     const angles = (end) => ["yaw", "pitch", "roll"].map((k) => Number(sliders[`${end}-${k}`].value) * DEG);
     let lastKey = null;
@@ -360,7 +265,7 @@
         rc.dataset.value = JSON.stringify(ends.ratios[m]);
         rc.dataset.length = JSON.stringify(ends.lengths[m]);
       }
-      root.dataset.updates = String((Number(root.dataset.updates) || 0) + 1);
+      Live.counted(root);
       if (event) {
         const deg = (a) => a.map((v) => `${Math.round(v / DEG)}°`).join(", ");
         announce(
@@ -455,10 +360,6 @@
     return true;
   }
 
-  function mountAll() {
-    document.querySelectorAll(".rot-explore-interp:not([data-ready])").forEach(mount);
-  }
+  const mountAll = window.RotLive.start(".rot-explore-interp", mount);
   window.RotExploreInterp = { mountAll, setup, quaternionAt, speedAt, pathLength };
-  if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", mountAll);
-  else mountAll();
 })();

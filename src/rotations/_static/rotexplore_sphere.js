@@ -3,7 +3,8 @@
  * the book's viewer shows q and its antipode -q in stereographic projection from -1, the great
  * circle on which slerp runs from q to a second, pinned orientation, and an aircraft turned by q.
  *
- * Self-contained (no network). Conventions of the book: intrinsic ZYX, q = qz(yaw) qy(pitch)
+ * No network; the arithmetic is rotbook-math.js (window.RotMath), the live region and number
+ * formats rotbook-live.js (window.RotLive), both loaded first. Conventions of the book: intrinsic ZYX, q = qz(yaw) qy(pitch)
  * qx(roll), Hamilton product, scalar first (w, x, y, z), canonical sign w >= 0 (as
  * rotations.quaternion_from_euler returns it). The projection (w, x, y, z) -> (x, y, z) / (1 + w)
  * is rotations.figures.algebra.stereographic; slerp follows rotations.slerp (the shorter arc,
@@ -15,15 +16,11 @@
 
   const DEG = Math.PI / 180;
 
-  const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
+  const M = () => window.RotMath;
   const norm3 = (v) => Math.hypot(v[0], v[1], v[2]);
 
-  function orientation(yaw, pitch, roll) {
-    const V = window.RotViewer;
-    let q = V.qmul(V.qmul(V.qaxis([0, 0, 1], yaw), V.qaxis([0, 1, 0], pitch)), V.qaxis([1, 0, 0], roll));
-    if (q[0] < 0 || (q[0] === 0 && (q[1] || q[2] || q[3]) < 0)) q = q.map((c) => -c);
-    return q;
-  }
+  // q = qz(yaw) qy(pitch) qx(roll), canonical (rotations.conventions.CANONICAL_SIGN).
+  const orientation = (yaw, pitch, roll) => M().fromZYX([yaw, pitch, roll]);
 
   // Stereographic projection from -1, as rotations.figures.algebra.stereographic: for w < 0 in
   // the form v (1 - w) / |v|^2, which keeps its relative accuracy near -1; null for -1 itself
@@ -39,21 +36,14 @@
     return [q[1] * f, q[2] * f, q[3] * f];
   }
 
-  // The angle between q0 and sigma q1 on the 3-sphere (half the rotation angle), from the chord.
-  function ends(q0, q1) {
-    const s = dot(q0, q1) < 0 ? -1 : 1;
-    const b = q1.map((c) => s * c);
-    const d = Math.hypot(q0[0] - b[0], q0[1] - b[1], q0[2] - b[2], q0[3] - b[3]);
-    const e = Math.hypot(q0[0] + b[0], q0[1] + b[1], q0[2] + b[2], q0[3] + b[3]);
-    return { b, omega: 2 * Math.atan2(d, e), sin: (d * e) / 2 };
-  }
+  // The arc from q0 to sigma q1 on the 3-sphere (sigma = sign q0.q1): its angle (half the
+  // rotation angle) and sine, from the chord.
+  const ends = (q0, q1) => M().arc(q0, M().nearer(q0, q1));
 
   // rotations.slerp: sin((1-t) W)/sin W q0 + sin(t W)/sin W sigma q1; weights 1-t, t at W = 0.
   function slerp(q0, q1, t, pre) {
-    const { b, omega, sin } = pre || ends(q0, q1);
-    const wa = omega === 0 ? 1 - t : Math.sin((1 - t) * omega) / sin;
-    const wb = omega === 0 ? t : Math.sin(t * omega) / sin;
-    return [0, 1, 2, 3].map((k) => wa * q0[k] + wb * b[k]);
+    const p = pre || ends(q0, q1);
+    return M().slerp(q0, p.b, t, p);
   }
 
   function sub(a, b) { return [a[0] - b[0], a[1] - b[1], a[2] - b[2]]; }
@@ -105,7 +95,7 @@
       antipode: project(q.map((c) => -c)),
       second_point: project(q2),
       second_antipode: project(q2.map((c) => -c)),
-      dot: dot(q, q2),
+      dot: M().dot4(q, q2),
       arc: cfg.arcT.map((t) => project(slerp(q, q2, t))),
       circle: greatCircle(q, q2, cfg),
     };
@@ -153,11 +143,11 @@
     return n <= R ? p : p.map((x) => (x * R) / n);
   }
 
-  const f4 = (x) => { const s = (Math.abs(x) < 5e-13 ? 0 : x).toFixed(4); return s === "-0.0000" ? "0.0000" : s; };
+  const f4 = (x) => window.RotLive.fixed(x, 4);
   // x with the given decimals, and no minus sign on a zero (as explore_sphere._fixed).
-  const fixed = (x, d) => { const s = x.toFixed(d); return /^-[0.]*$/.test(s) ? s.slice(1) : s; };
+  const fixed = (x, d) => window.RotLive.fixed(x, d);
   const f3 = (x) => fixed(x, 3);
-  const list = (v, f) => `(${v.map(f).join(", ")})`;
+  const list = (v, f) => window.RotLive.list(v, f);
 
   // The same words as rotations.figures.explore_sphere.describe.
   function describe(s, R) {
@@ -204,25 +194,12 @@
     const q0 = cfg.initial;
 
     // One polite announcement per change, once the control comes to rest.
-    const live = document.createElement("p");
-    live.className = "rot-visually-hidden rot-sx-live";
-    live.setAttribute("aria-live", "polite");
-    root.appendChild(live);
-    let speakTimer = null;
-    function announce(text) {
-      clearTimeout(speakTimer);
-      speakTimer = setTimeout(() => {
-        if (live.textContent !== text) {
-          live.textContent = text;
-          root.dataset.announcements = String((Number(root.dataset.announcements) || 0) + 1);
-        }
-      }, 700);
-    }
+    const L = window.RotLive;
+    const announce = L.announcer(root, "rot-sx-live", false);
 
     function draw(s) {
       const viewer = sceneEl && sceneEl.rotViewer;
       if (!viewer || !viewer.gl) return;
-      const V = window.RotViewer;
       const place = (name, p) => {
         const m = viewer.byName[name];
         const at = marker(p, R);
@@ -234,10 +211,10 @@
       place("second", s.second_point);
       place("second-antipode", s.second_antipode);
       // The aircraft was built turned by the initial q about its centre c: turn it on by q q0*.
-      const dq = V.qmul(s.quaternion, [q0[0], -q0[1], -q0[2], -q0[3]]);
+      const dq = M().qmul(s.quaternion, M().conj(q0));
       const c = cfg.aircraftCentre;
-      const Rc = V.qmat3(V.qnormalize(dq));
-      const t = [0, 1, 2].map((i) => c[i] - (Rc[3 * i] * c[0] + Rc[3 * i + 1] * c[1] + Rc[3 * i + 2] * c[2]));
+      const turned = M().rotate(M().qnormalize(dq), c);
+      const t = [0, 1, 2].map((i) => c[i] - turned[i]);
       viewer.setPose("aircraft", dq, t);
       const gl = viewer.gl;
       for (const [name, data] of [
@@ -261,7 +238,7 @@
       const text = describe(s, R);
       out.text.textContent = text;
       root.dataset.state = JSON.stringify(s);
-      root.dataset.updates = String((Number(root.dataset.updates) || 0) + 1);
+      L.counted(root);
       if (event) announce(text);
     }
 
@@ -305,13 +282,6 @@
     return true;
   }
 
-  function mountAll() {
-    document.querySelectorAll(".rot-sphere-explorer:not([data-ready])").forEach((root) => {
-      const attempt = () => (window.RotViewer ? mount(root) : setTimeout(attempt, 50));
-      attempt();
-    });
-  }
+  const mountAll = window.RotLive.start(".rot-sphere-explorer", mount);
   window.RotExploreSphere = { mountAll, orientation, project, slerp, compute };
-  if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", mountAll);
-  else mountAll();
 })();

@@ -2,7 +2,8 @@
  * rotplayground.js: yaw, pitch and roll sliders that turn the aircraft and a gimbal rig in the
  * book's viewer, beside the same orientation's quaternion and matrix, live in the page.
  *
- * Self-contained (no network). Conventions of the book: intrinsic ZYX, q = qz(yaw) qy(pitch)
+ * No network; the arithmetic is rotbook-math.js (window.RotMath), the live region and number
+ * formats rotbook-live.js (window.RotLive), both loaded first. Conventions of the book: intrinsic ZYX, q = qz(yaw) qy(pitch)
  * qx(roll), Hamilton product, scalar first (w, x, y, z) with w >= 0 shown, R acting on columns.
  * The rig: the outer ring turns about the world z axis by the yaw, the middle ring about the
  * outer ring's y axis by the pitch, the inner ring (and the aircraft) about the middle ring's x
@@ -14,21 +15,11 @@
   const DEG = Math.PI / 180;
 
   function orientation(yaw, pitch, roll) {
-    const V = window.RotViewer;
-    const qz = V.qaxis([0, 0, 1], yaw);
-    const qy = V.qaxis([0, 1, 0], pitch);
-    const qx = V.qaxis([1, 0, 0], roll);
-    const outer = qz;
-    const middle = V.qmul(qz, qy);
-    let q = V.qmul(middle, qx);
-    // Canonical sign, as rotations.quaternion_from_euler returns it: w >= 0.
-    if (q[0] < 0 || (q[0] === 0 && (q[1] || q[2] || q[3]) < 0)) q = q.map((c) => -c);
-    return { outer, middle, q, R: V.qmat3(q) };
-  }
-
-  function fmt(x) {
-    const s = (Math.abs(x) < 5e-13 ? 0 : x).toFixed(4);
-    return s === "-0.0000" ? "0.0000" : s;
+    const M = window.RotMath;
+    const [outer, middle, inner] = M.eulerFrames("ZYX", [yaw, pitch, roll]);
+    // Canonical sign, as rotations.quaternion_from_euler returns it.
+    const q = M.canonical(inner);
+    return { outer, middle, q, R: M.qmat3(q) };
   }
 
   // The readouts need no WebGL: they are computed here and shown even when the scene cannot
@@ -47,18 +38,8 @@
 
     // One polite announcement per change, after the slider comes to rest: the angles, the
     // quaternion, the matrix and the lock state together (the visible readouts stay silent).
-    for (const el of root.querySelectorAll("[aria-live]")) el.removeAttribute("aria-live");
-    const live = document.createElement("p");
-    live.className = "rot-visually-hidden rot-pg-live";
-    live.setAttribute("aria-live", "polite");
-    root.appendChild(live);
-    let speakTimer = null;
-    function announce(text) {
-      clearTimeout(speakTimer);
-      speakTimer = setTimeout(() => {
-        if (live.textContent !== text) live.textContent = text;
-      }, 700);
-    }
+    const L = window.RotLive;
+    const announce = L.announcer(root, "rot-pg-live", true);
 
     function update(event) {
       const yaw = Number(sliders.yaw.value) * DEG;
@@ -74,9 +55,9 @@
       }
       out.angles.textContent =
         `yaw ${sliders.yaw.value}°, pitch ${sliders.pitch.value}°, roll ${sliders.roll.value}°`;
-      out.q.textContent = `(${o.q.map(fmt).join(", ")})`;
+      out.q.textContent = L.list(o.q);
       out.q.dataset.value = JSON.stringify(o.q);
-      const rows = [0, 1, 2].map((r) => o.R.slice(3 * r, 3 * r + 3).map(fmt).join("  "));
+      const rows = L.matrixRows(o.R);
       out.R.textContent = rows.join("\n");
       out.R.dataset.value = JSON.stringify(o.R);
       // Angle between the outer ring's axis (world z) and the inner ring's axis (body x).
@@ -89,12 +70,10 @@
           ? "Gimbal lock: the inner ring's axis lies along the outer ring's axis; yaw and roll now turn the aircraft about the same line."
           : `Angle between the outer and inner ring axes: ${between.toFixed(1)}°` +
             (between < 20 ? " (approaching lock)" : "");
-      root.dataset.updates = String((Number(root.dataset.updates) || 0) + 1);
-      if (event) {
-        const matrix = rows.map((r) => r.replace(/ +/g, ", ")).join("; ");
+      L.counted(root);
+      if (event)
         announce(`${out.angles.textContent}. Quaternion ${out.q.textContent}. ` +
-          `Matrix rows: ${matrix}. ${out.lock.textContent}`);
-      }
+          `Matrix rows: ${L.spokenRows(rows)}. ${out.lock.textContent}`);
     }
 
     for (const key in sliders) sliders[key].addEventListener("input", update);
@@ -111,14 +90,6 @@
     return true;
   }
 
-  function mountAll() {
-    document.querySelectorAll(".rot-playground:not([data-ready])").forEach((root) => {
-      // rotviewer.js (its quaternion helpers) may run after this script: wait for it.
-      const attempt = () => (window.RotViewer ? mount(root) : setTimeout(attempt, 50));
-      attempt();
-    });
-  }
+  const mountAll = window.RotLive.start(".rot-playground", mount);
   window.RotPlayground = { mountAll, orientation };
-  if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", mountAll);
-  else mountAll();
 })();

@@ -2,7 +2,8 @@
  * rotviewer.js: the book's one WebGL viewer for 3D scenes exported by rotations.scenes.
  *
  * Served once by the site; every scene on every page is a <div class="rot-scene"> holding its
- * own data in a <script type="application/json"> child. No network, no dependencies.
+ * own data in a <script type="application/json"> child. No network; its quaternion arithmetic
+ * is rotbook-math.js (window.RotMath), loaded before it.
  * Conventions follow the book: right-handed axes, quaternions (w, x, y, z), Hamilton product.
  * The camera is turned with an arcball built on quaternions, which is the book's subject too.
  */
@@ -10,33 +11,8 @@
   "use strict";
 
   // ---- small quaternion and matrix helpers (scalar-first, Hamilton) ----
-  function qmul(a, b) {
-    return [
-      a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
-      a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
-      a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
-      a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0],
-    ];
-  }
-  function qnormalize(q) {
-    const n = Math.hypot(q[0], q[1], q[2], q[3]) || 1;
-    return [q[0] / n, q[1] / n, q[2] / n, q[3] / n];
-  }
-  function qaxis(axis, angle) {
-    const n = Math.hypot(axis[0], axis[1], axis[2]);
-    if (n === 0) return [1, 0, 0, 0];
-    const s = Math.sin(angle / 2) / n;
-    return [Math.cos(angle / 2), axis[0] * s, axis[1] * s, axis[2] * s];
-  }
-  // 3x3 rotation matrix, row-major, of a unit quaternion.
-  function qmat3(q) {
-    const [w, x, y, z] = q;
-    return [
-      1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),
-      2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
-      2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y),
-    ];
-  }
+  // The quaternion ones, and the row-major 3x3 of a unit quaternion, are rotbook-math.js's.
+  const { qmul, qnormalize, qaxis, qmat3 } = window.RotMath;
   // Column-major 4x4 (WebGL order) from a row-major 3x3 rotation and a translation.
   function mat4(r, t) {
     return new Float32Array([

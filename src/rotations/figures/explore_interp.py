@@ -48,7 +48,7 @@ from .. import (
     rotate_vectors,
     slerp,
 )
-from .._web import inline_by_default, script_text
+from .._web import inline_by_default, inline_html
 from ..scenes import Scene
 from ..splines import slerp_no_flip
 
@@ -525,7 +525,7 @@ class InterpolationExplorer:
         """The page's script, inlined outside the book build (JupyterLab), as the viewer is."""
         if not inline_by_default():
             return ""
-        return f"<script>{script_text('rotexplore_interp.js')}</script>"
+        return inline_html("rotexplore_interp.js")
 
     def _repr_html_(self) -> str:
         return self.to_html()

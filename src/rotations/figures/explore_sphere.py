@@ -32,7 +32,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .. import quaternion_angle_distance, quaternion_from_euler, rotate_vectors, slerp
-from .._web import inline_by_default, script_text
+from .._web import inline_by_default, inline_html
 from ..scenes import Scene
 from .algebra import stereographic
 
@@ -396,11 +396,7 @@ class SphereExplorer:
             + '<pre class="rot-sx-second"></pre></div></div>'
             + f'<p class="rot-sx-description">{description}</p></div>'
             # Outside the book build (JupyterLab) the page has no site scripts: bring this one.
-            + (
-                ""
-                if not inline_by_default()
-                else f"<script>{script_text('rotexplore_sphere.js')}</script>"
-            )
+            + ("" if not inline_by_default() else inline_html("rotexplore_sphere.js"))
         )
 
     def _repr_html_(self) -> str:
