@@ -7,7 +7,8 @@
  * warning near gimbal lock comes from that singular value; no lock angle is known to the script.
  *
  * No network; the arithmetic is rotbook-math.js (window.RotMath), the live region and number
- * formats rotbook-live.js (window.RotLive), both loaded first. Conventions of the book: intrinsic "ABC" is
+ * formats rotbook-live.js (window.RotLive), both loaded first.
+ * Conventions of the book: intrinsic "ABC" is
  * q = qA(a) qB(b) qC(c), extrinsic "abc" is q = qc(c) qb(b) qa(a); Hamilton product, scalar
  * first (w, x, y, z), w >= 0 shown; R acts on column vectors. The rig of "ABC": the outer ring
  * turns about the world A axis by a, the middle ring about the outer ring's B axis by b, the

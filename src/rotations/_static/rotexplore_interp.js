@@ -8,7 +8,8 @@
  * (src/rotations/figures/explore_interp.py computes the same at build time).
  *
  * No network; the arithmetic is rotbook-math.js (window.RotMath), the live region and number
- * formats rotbook-live.js (window.RotLive), both loaded first. Conventions of the book: Hamilton product, scalar first
+ * formats rotbook-live.js (window.RotLive), both loaded first.
+ * Conventions of the book: Hamilton product, scalar first
  * (w, x, y, z), active rotations R p, radians inside (degrees only on the sliders).
  * Shift + drag on the scene (or Shift + arrow keys) turns the end orientation, as an arcball
  * about the screen axis perpendicular to the drag; a plain drag turns the camera.

@@ -4,7 +4,8 @@
  * circle on which slerp runs from q to a second, pinned orientation, and an aircraft turned by q.
  *
  * No network; the arithmetic is rotbook-math.js (window.RotMath), the live region and number
- * formats rotbook-live.js (window.RotLive), both loaded first. Conventions of the book: intrinsic ZYX, q = qz(yaw) qy(pitch)
+ * formats rotbook-live.js (window.RotLive), both loaded first.
+ * Conventions of the book: intrinsic ZYX, q = qz(yaw) qy(pitch)
  * qx(roll), Hamilton product, scalar first (w, x, y, z), canonical sign w >= 0 (as
  * rotations.quaternion_from_euler returns it). The projection (w, x, y, z) -> (x, y, z) / (1 + w)
  * is rotations.figures.algebra.stereographic; slerp follows rotations.slerp (the shorter arc,

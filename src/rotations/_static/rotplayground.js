@@ -3,7 +3,8 @@
  * book's viewer, beside the same orientation's quaternion and matrix, live in the page.
  *
  * No network; the arithmetic is rotbook-math.js (window.RotMath), the live region and number
- * formats rotbook-live.js (window.RotLive), both loaded first. Conventions of the book: intrinsic ZYX, q = qz(yaw) qy(pitch)
+ * formats rotbook-live.js (window.RotLive), both loaded first.
+ * Conventions of the book: intrinsic ZYX, q = qz(yaw) qy(pitch)
  * qx(roll), Hamilton product, scalar first (w, x, y, z) with w >= 0 shown, R acting on columns.
  * The rig: the outer ring turns about the world z axis by the yaw, the middle ring about the
  * outer ring's y axis by the pitch, the inner ring (and the aircraft) about the middle ring's x
