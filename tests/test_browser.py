@@ -461,7 +461,9 @@ def test_colour_rules_are_axe_rules_of_the_tags(server, browser):
     """The dark-theme run checks rules that exist and belong to the tags the light run checks."""
     context = browser.new_context()
     page = context.new_page()
-    page.goto(server + "index.html", wait_until="load")
+    # index.html only redirects: a page of its own keeps the context while axe is asked.
+    page.goto(server + "book/intro.html", wait_until="load")
+    page.wait_for_load_state("networkidle")
     page.add_script_tag(path=str(AXE))
     tags = page.evaluate(
         "names => names.map(n => (axe.getRules().find(r => r.ruleId === n) || {tags: []}).tags)",
