@@ -71,12 +71,13 @@ class ExponentialDerivation:
 
     Attributes
     ----------
-    u, theta : the unit axis symbols and the angle.
+    u, theta
+        The unit axis symbols and the angle.
     cube_defect : ``K³ + K`` reduced with ``|u| = 1`` (the zero matrix).
     odd_series, even_series : the sums ``Σ (-1)^m θ^(2m+1)/(2m+1)!`` and
         ``Σ_(m≥1) (-1)^(m+1) θ^(2m)/(2m)!`` as sympy evaluates them (``sin θ``, ``1 - cos θ``).
     matrix : ``I + sin θ K + (1 - cos θ) K²``.
-    rodrigues_defect : ``matrix`` minus :func:`.rotation.rodrigues_matrix`, reduced (zero).
+    rodrigues_defect : ``matrix`` minus ``rotation.rodrigues_matrix``, reduced (zero).
     ode_defect : ``d/dθ matrix - K matrix``, reduced (zero): it solves ``Ṙ = [u]x R``, ``R(0) = I``.
     """
 
@@ -113,7 +114,8 @@ class QuaternionExponential:
 
     Attributes
     ----------
-    v : symbols of the pure quaternion's vector.
+    v
+        Symbols of the pure quaternion's vector.
     square : ``(0, v) ⊗ (0, v)``, derived with the Hamilton product: ``(-|v|², 0, 0, 0)``.
     cos_series, sin_series : the even and odd sums ``Σ (-1)^m r^(2m)/(2m)!`` and
         ``Σ (-1)^m r^(2m+1)/(2m+1)!`` in ``r = |v|`` as sympy evaluates them.
@@ -205,7 +207,8 @@ class RateDerivation:
     Attributes
     ----------
     frame : ``"body"`` or ``"world"``.
-    q, qdot, omega : symbols.
+    q, qdot, omega
+        Symbols.
     omega_from_R : ``vee(Rᵀ Ṙ)`` (body) or ``vee(Ṙ Rᵀ)`` (world) in terms of ``q``, ``q̇``.
     omega_from_q : the vector part of ``2 q* ⊗ q̇`` (body) or ``2 q̇ ⊗ q*`` (world).
     omega_defect : ``[omega_from_R]x - Rᵀ Ṙ`` plus ``omega_from_R - omega_from_q``, reduced modulo
@@ -264,7 +267,7 @@ def quaternion_rate(frame: str = "body") -> RateDerivation:
 
 
 def euler_rates(seq: str = "ZYX", frame: str = "body") -> tuple[tuple, sp.Matrix, sp.Matrix]:
-    """``E`` and ``E⁻¹`` with ``ω = E θ̇`` and ``θ̇ = E⁻¹ ω``, from :func:`.gimbal.euler_rate_matrix`.
+    """``E`` and ``E⁻¹`` with ``ω = E θ̇`` and ``θ̇ = E⁻¹ ω``, from ``gimbal.euler_rate_matrix``.
 
     Parameters
     ----------

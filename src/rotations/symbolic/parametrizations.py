@@ -135,8 +135,8 @@ def euler_from_quaternion_expr(q: sp.MatrixBase | None = None) -> sp.Matrix:
     """Intrinsic ZYX angles of a unit quaternion, read off the derived matrix entries.
 
     ``R_z(a) R_y(b) R_x(c)`` has ``R[2,0] = -sin b``, ``R[1,0]/R[0,0] = tan a`` and
-    ``R[2,1]/R[2,2] = tan c`` (:func:`.euler.euler_matrix`); the same entries of
-    :func:`.rotation.matrix_from_quaternion` give the angles (valid away from gimbal lock).
+    ``R[2,1]/R[2,2] = tan c`` (``euler.euler_matrix``); the same entries of
+    ``rotation.matrix_from_quaternion`` give the angles (valid away from gimbal lock).
 
     Returns
     -------
@@ -290,7 +290,7 @@ def singular_set(name: str) -> SingularSet:
       ``1 + w`` for MRPs);
     * Cayley: ``det(I - S) = 1 + |g|²`` never vanishes; the inverse needs ``det(I + R)``,
       reduced modulo ``|q| = 1``;
-    * Euler ZYX: ``det E`` of the angle-rate matrix (:func:`.gimbal.euler_rate_determinant`).
+    * Euler ZYX: ``det E`` of the angle-rate matrix (``gimbal.euler_rate_determinant``).
 
     Returns
     -------
@@ -463,7 +463,7 @@ def cost_table() -> dict:
         ``{name: {"to quaternion": counts, "from quaternion": counts, "compose": counts or None}}``
         for the rotation vector, Gibbs, MRP, Cayley (through its Gibbs vector) and Euler ZYX,
         plus ``"quaternion"`` with the Hamilton product's counts under ``"compose"``.  Each
-        ``counts`` is a dict over :data:`.opcount.OPERATIONS`; ``"total"`` adds them.
+        ``counts`` is a dict over ``opcount.OPERATIONS``; ``"total"`` adds them.
     """
     *rows, extra = _cost_table()
     out: dict = {}
