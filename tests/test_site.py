@@ -202,3 +202,20 @@ def test_the_site_has_a_favicon():
         and not any(tag == "link" and "favicon" in value for value, tag in page.links)
     ]
     assert not missing, "pages without an icon link:\n" + "\n".join(missing)
+
+
+def test_downloaded_notebooks_carry_no_myst_substitution():
+    """Jupyter does not expand MyST substitutions: the downloads carry them as plain Markdown."""
+    import json
+
+    notebooks = sorted((SITE / "_notebooks").glob("*.ipynb"))
+    assert notebooks, f"no downloadable notebooks under {SITE / '_notebooks'}"
+    left = []
+    for path in notebooks:
+        cells = json.loads(path.read_text(encoding="utf-8"))["cells"]
+        text = "".join("".join(c["source"]) for c in cells if c["cell_type"] == "markdown")
+        if re.search(r"\{\{\s*\w+\s*\}\}", text):
+            left.append(path.name)
+        elif "{{ conventions }}" in (ROOT / "notebooks" / f"{path.stem}.md").read_text():
+            assert "*Conventions.*" in text and "conventions card](../book/conventions.md)" in text
+    assert not left, f"substitutions left as literal text in {left}"

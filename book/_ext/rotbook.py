@@ -119,14 +119,36 @@ def on_page_context(app: Sphinx, pagename: str, templatename: str, context: dict
     context["body"] = link + context["body"]
 
 
-def _write_notebooks(outdir: Path) -> None:
+def notebook_substitution(body: str, depth: int = 1) -> str:
+    """A MyST substitution as plain Markdown for a downloaded notebook (Jupyter has no MyST).
+
+    The directive fence and its options go, and a ``{ref}`text <label>``` to the conventions
+    card becomes a relative link; the text itself is the one the site shows.
+    """
+    lines = [
+        ln for ln in body.strip().splitlines()
+        if not ln.startswith("```") and not ln.lstrip().startswith(":class:")
+    ]
+    text = " ".join(ln.strip() for ln in lines if ln.strip())
+    card = "../" * depth + "book/conventions.md"
+    text = re.sub(r"\{ref\}`([^`<]+?)\s*<conventions>`", rf"[\1]({card})", text)
+    return f"*Conventions.* {text}"
+
+
+def _write_notebooks(outdir: Path, substitutions: dict[str, str] | None = None) -> None:
     import jupytext
 
     target = outdir / "_notebooks"
     target.mkdir(exist_ok=True)
+    subs = substitutions or {}
+    plain = {"{{ " + key + " }}": notebook_substitution(body) for key, body in subs.items()}
     for md in sorted((ROOT / NOTEBOOK_DIR).glob("*.md")):
         notebook = jupytext.read(md)
         notebook.metadata.pop("jupytext", None)
+        for cell in notebook.cells:
+            if cell.cell_type == "markdown":
+                for key, text in plain.items():
+                    cell.source = cell.source.replace(key, text)
         notebook.metadata["kernelspec"] = {
             "name": "python3",
             "display_name": "Python 3",
@@ -235,7 +257,7 @@ def on_build_finished(app: Sphinx, exception: Exception | None) -> None:
         else:
             (dest / part).parent.mkdir(parents=True, exist_ok=True)
             shutil.copy2(src, dest / part)
-    _write_notebooks(outdir)
+    _write_notebooks(outdir, dict(getattr(app.config, "myst_substitutions", None) or {}))
     _write_exec_times(app)
     _subset_fontawesome(outdir)
     polish_html(outdir)
