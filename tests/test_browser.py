@@ -449,7 +449,8 @@ def _keep_screenshot(page, name: str, kind: str) -> None:
 
 def _axe(page, rules: list[str] | None = None) -> list[dict]:
     """Violations of the WCAG 2.1 A/AA rules, or of just ``rules`` when given."""
-    page.add_script_tag(path=str(AXE))
+    if not page.evaluate("() => typeof window.axe !== 'undefined'"):
+        page.add_script_tag(path=str(AXE))
     only = {"type": "rule", "values": rules} if rules else {"type": "tag", "values": AXE_TAGS}
     result = page.evaluate(
         "only => axe.run(document, {runOnly: only, resultTypes: ['violations']})", only
@@ -480,35 +481,49 @@ def test_axe_is_vendored():
     assert (AXE.parent / "axe-core.LICENSE").exists()
 
 
-@pytest.mark.parametrize("theme", ["light", "dark"])
+def _serious(violations: list[dict], theme: str) -> list[str]:
+    return [
+        f"{theme}: {v['impact']} {v['id']}: {v['help']} ({len(v['nodes'])}x, e.g. "
+        + ", ".join(" ".join(n["target"]) for n in v["nodes"][:3])
+        + ")"
+        for v in violations
+        if v["impact"] in ("critical", "serious")
+    ]
+
+
 @pytest.mark.parametrize("name", PAGES)
-def test_axe_wcag21_aa(name, theme, server, browser):
-    """No critical or serious WCAG 2.1 A/AA violation, with every scene live."""
-    context = browser.new_context(viewport={"width": 1280, "height": 900}, color_scheme=theme)
+def test_axe_wcag21_aa(name, server, browser):
+    """No critical or serious WCAG 2.1 A/AA violation in either theme, with every scene live.
+
+    The two themes share one DOM and differ only in colour: every rule runs in the light theme,
+    the colour rules in both. The page is opened once, in one theme, then switched to the other as
+    a reader's system setting switches it (the site follows ``prefers-color-scheme`` live).
+    Pages alternate which theme they open in, so that across the site each theme is checked both
+    as a fresh load and after a live switch.
+    """
+    first = "light" if PAGES.index(name) % 2 == 0 else "dark"
+    second = "dark" if first == "light" else "light"
+    context = browser.new_context(viewport={"width": 1280, "height": 900}, color_scheme=first)
     page = context.new_page()
     page.goto(server + name, wait_until="load")
     page.wait_for_load_state("networkidle")
-    assert page.evaluate("document.documentElement.dataset.theme") == theme
+    assert page.evaluate("document.documentElement.dataset.theme") == first
     _typeset(page)
     # Scenes are set up as they scroll near; set them all up so axe sees their controls.
     page.evaluate(
         "() => window.RotViewer && document.querySelectorAll('.rot-scene')"
         ".forEach(e => RotViewer.mount(e))"
     )
-    if theme == "dark":
-        _keep_screenshot(page, name, "dark")
-    # The two themes share one DOM and differ only in colour: every rule runs in the light
-    # theme, the colour rules in both.
-    violations = _axe(page, None if theme == "light" else AXE_COLOUR_RULES)
+    bad = []
+    for theme in (first, second):
+        if theme == second:
+            page.emulate_media(color_scheme=theme)
+            page.wait_for_function(f"document.documentElement.dataset.theme === '{theme}'")
+        if theme == "dark":
+            _keep_screenshot(page, name, "dark")
+        bad += _serious(_axe(page, None if theme == "light" else AXE_COLOUR_RULES), theme)
     context.close()
-    bad = [
-        f"{v['impact']} {v['id']}: {v['help']} ({len(v['nodes'])}x, e.g. "
-        + ", ".join(" ".join(n["target"]) for n in v["nodes"][:3])
-        + ")"
-        for v in violations
-        if v["impact"] in ("critical", "serious")
-    ]
-    assert not bad, f"{name} ({theme}):\n  " + "\n  ".join(bad)
+    assert not bad, f"{name}:\n  " + "\n  ".join(bad)
 
 
 def test_math_is_readable_by_screen_readers(server, browser):
