@@ -216,7 +216,8 @@ def explorer_scene() -> Scene:
     """The rig of :data:`DEFAULT_SEQUENCE` at rest, each moving part a separately posable mesh."""
     scene = Scene(
         alt="A three-ring gimbal rig on a stand with an aircraft at its centre. The rings are "
-        "nested in the order of the chosen Euler sequence; the sliders below turn them.",
+        "nested for the chosen Euler sequence, the outermost turning about its first axis if "
+        "the sequence is intrinsic and about its last if extrinsic; the sliders below turn them.",
         caption="The rig of the chosen sequence. Each ring is drawn in the colour of the axis it "
         "turns about (x red, y green, z blue), with that axis as a thin line; the outermost ring "
         "turns about a world axis and carries the next. Drag or use the arrow keys to look "
