@@ -4,14 +4,15 @@ from __future__ import annotations
 
 import pytest
 
-from rotations.figures._style import AXIS_COLORS
+from rotations.figures._style import AXIS_COLORS, color_name
 from rotations.figures.gimbal import RIG_COLORS
-from rotations.figures.playground import color_name, ring_legend
+from rotations.figures.playground import ring_legend
 
 
 @pytest.mark.parametrize(("hex_color", "name"), [
     ("#ff0000", "red"), ("#00ff00", "green"), ("#0000ff", "blue"), ("#ffff00", "yellow"),
     ("#ff8000", "orange"), ("#808080", "grey"), ("#ffffff", "grey"), ("#800080", "purple"),
+    ("#1a1a1a", "black"), ((0.1, 0.1, 0.1), "black"), ("#6a51a3", "purple"), ("#4c72b0", "blue"),
 ])  # fmt: skip
 def test_color_name(hex_color, name):
     assert color_name(hex_color) == name

@@ -11,6 +11,36 @@ from numpy.typing import ArrayLike
 AXIS_COLORS = {"x": "#d62728", "y": "#2ca02c", "z": "#1f77b4"}
 IMAGE_COLORS = {"x": "#ff9896", "y": "#98df8a", "z": "#aec7e8"}
 
+# Upper ends of hue ranges, in degrees, and the word the prose uses for each.
+_HUE_NAMES = ((15, "red"), (40, "orange"), (70, "yellow"), (170, "green"), (250, "blue"),
+              (330, "purple"), (360, "red"))  # fmt: skip
+
+
+def color_name(color: Any) -> str:
+    """The word the book's prose uses for a colour, so that a check can hold a caption to it.
+
+    Parameters
+    ----------
+    color : str or array_like, shape (3,)
+        Anything :func:`matplotlib.colors.to_rgb` accepts: ``"#rrggbb"``, a name, or RGB in
+        ``[0, 1]``.
+
+    Returns
+    -------
+    str
+        ``"black"`` or ``"grey"`` for an unsaturated colour (dark or not), else the name of its
+        hue: red, orange, yellow, green, blue or purple.
+    """
+    import colorsys
+
+    from matplotlib.colors import to_rgb
+
+    hue, lightness, saturation = colorsys.rgb_to_hls(*to_rgb(tuple(np.ravel(color)) if not
+                                                             isinstance(color, str) else color))
+    if saturation < 0.15:
+        return "black" if lightness < 0.25 else "grey"
+    return next(name for limit, name in _HUE_NAMES if 360 * hue <= limit)
+
 
 def new_figure(width: float = 6.0, height: float = 4.0, **kwargs):
     """A matplotlib figure with the book's defaults (constrained layout)."""

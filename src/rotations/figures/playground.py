@@ -19,6 +19,7 @@ from numpy.typing import NDArray
 
 from .. import matrix_from_euler, quaternion_from_euler
 from ..scenes import Scene
+from ._style import color_name
 from .gimbal import RIG_COLORS, RING_AXES, gimbal_rig_meshes, gimbal_ring_poses
 
 #: Slider settings (degrees) at which the browser test checks the page against ``rotations``.
@@ -48,22 +49,9 @@ def reference_cases(angles_deg: Any = TEST_ANGLES_DEG) -> list[dict[str, Any]]:
     ]
 
 
-#: Plain names for the hues of the rig's colours (the legend names a colour, it does not show
-#: a swatch: a swatch's contrast would depend on the theme).
-_HUE_NAMES = ((15, "red"), (40, "orange"), (70, "yellow"), (170, "green"), (260, "blue"),
-              (330, "purple"), (360, "red"))  # fmt: skip
+# The slider that turns each ring. The legend names each part's colour (rotations.figures._style
+# .color_name) rather than showing a swatch, whose contrast would depend on the theme.
 _SLIDERS = {"outer": "yaw", "middle": "pitch", "inner": "roll"}
-
-
-def color_name(hex_color: str) -> str:
-    """A plain colour name for ``"#rrggbb"``: grey when unsaturated, else its hue's name."""
-    import colorsys
-
-    r, g, b = (int(hex_color[k:k + 2], 16) / 255 for k in (1, 3, 5))
-    hue, _, saturation = colorsys.rgb_to_hls(r, g, b)
-    if saturation < 0.15:
-        return "grey"
-    return next(name for limit, name in _HUE_NAMES if 360 * hue <= limit)
 
 
 def ring_legend() -> list[dict[str, str]]:
