@@ -9,13 +9,13 @@ from rotations.figures.gimbal import RIG_COLORS
 from rotations.figures.playground import ring_legend
 
 
-@pytest.mark.parametrize(("hex_color", "name"), [
+@pytest.mark.parametrize(("color", "name"), [
     ("#ff0000", "red"), ("#00ff00", "green"), ("#0000ff", "blue"), ("#ffff00", "yellow"),
     ("#ff8000", "orange"), ("#808080", "grey"), ("#ffffff", "grey"), ("#800080", "purple"),
     ("#1a1a1a", "black"), ((0.1, 0.1, 0.1), "black"), ("#6a51a3", "purple"), ("#4c72b0", "blue"),
 ])  # fmt: skip
-def test_color_name(hex_color, name):
-    assert color_name(hex_color) == name
+def test_color_name(color, name):
+    assert color_name(color) == name
 
 
 def test_axis_colours_have_their_names():

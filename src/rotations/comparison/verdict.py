@@ -451,13 +451,18 @@ def _measure_compose(ctx: Context) -> dict:
     return {"result": c["compose"], "euler": c["compose Euler angles"]}
 
 
+#: The candidates of the row "rotate many points": each representation its cheapest way for many
+#: points, so the quaternion is converted to a matrix once (the per-point formula is reported).
+ROTATE_MANY_CANDIDATES = {"matrix": "matrix", "quaternion": "quaternion, convert once"}
+
+
 def _decide_rotate_many(m: Mapping, t: float) -> VerdictRow:
     res = m["result"]
     per_point = res.fast("quaternion, per point") / res.fast("matrix")
     return timing_row(
         "rotate many points",
         res,
-        {"matrix": "matrix", "quaternion": "quaternion, convert once"},
+        ROTATE_MANY_CANDIDATES,
         t,
         "one rotation applied to N points, each representation its cheapest way",
         f"the per-point quaternion formula {_g(per_point)}x the matrix",

@@ -35,8 +35,8 @@ def color_name(color: Any) -> str:
 
     from matplotlib.colors import to_rgb
 
-    hue, lightness, saturation = colorsys.rgb_to_hls(*to_rgb(tuple(np.ravel(color)) if not
-                                                             isinstance(color, str) else color))
+    rgb = to_rgb(color if isinstance(color, str) else tuple(np.ravel(color)))
+    hue, lightness, saturation = colorsys.rgb_to_hls(*rgb)
     if saturation < 0.15:
         return "black" if lightness < 0.25 else "grey"
     return next(name for limit, name in _HUE_NAMES if 360 * hue <= limit)

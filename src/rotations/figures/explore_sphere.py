@@ -54,6 +54,8 @@ KEY_STEP = 5
 AGREEMENT_TOL = 1e-9
 #: Where the aircraft sits, as a multiple of the camera's right-hand direction.
 AIRCRAFT_OFFSET = 3.1
+#: Length of the aircraft drawn beside the projection (model units).
+AIRCRAFT_LENGTH = 1.4
 VIEW_DIRECTION = (1.5, -2.0, 0.9)
 INITIAL = (60.0, 20.0, 30.0)
 INITIAL_SECOND = (-100.0, 40.0, -120.0)
@@ -236,7 +238,8 @@ def marker_positions(state: dict[str, Any]) -> dict[str, list[float]]:
     return {name: _marker(p).tolist() for name, p in points.items()}
 
 
-def _right() -> NDArray[np.float64]:
+def screen_right() -> NDArray[np.float64]:
+    """The world direction that points to the right of the picture (horizontal, across the view)."""
     back = _unit(np.asarray(VIEW_DIRECTION, dtype=float))
     return _unit(np.cross([0.0, 0.0, 1.0], back))
 
@@ -282,8 +285,8 @@ def explorer_scene(state: dict[str, Any]) -> Scene:
     for name, where in marker_positions(state).items():
         mesh, color = shapes[name]
         scene.add_mesh(mesh.translate(where, inplace=False), name=name, color=COLORS[color])
-    plane = aircraft(1.4)
-    centre = AIRCRAFT_OFFSET * _right()
+    plane = aircraft(AIRCRAFT_LENGTH)
+    centre = AIRCRAFT_OFFSET * screen_right()
     plane_mesh = to_pyvista(plane)
     plane_mesh.points = rotate_vectors(q, plane.vertices) + centre
     scene.add_mesh(plane_mesh, name="aircraft", color=COLORS["aircraft"])
@@ -362,7 +365,7 @@ class SphereExplorer:
             "sameTol": SAME_TOL,
             "lineTol": LINE_TOL,
             "keyStep": KEY_STEP,
-            "aircraftCentre": (AIRCRAFT_OFFSET * _right()).tolist(),
+            "aircraftCentre": (AIRCRAFT_OFFSET * screen_right()).tolist(),
             "initial": self.state["quaternion"],
             "second": list(self.second),
             "baked": self.baked,
