@@ -519,6 +519,13 @@ def test_axe_wcag21_aa(name, server, browser):
         if theme == second:
             page.emulate_media(color_scheme=theme)
             page.wait_for_function(f"document.documentElement.dataset.theme === '{theme}'")
+            # The theme's colour transitions (0.15 s, the search button's among them) must end
+            # before axe reads colours, or it measures one half way between the two themes.
+            page.evaluate(
+                "() => Promise.all(document.getAnimations()"
+                ".filter(a => isFinite(a.effect.getComputedTiming().endTime))"
+                ".map(a => a.finished.catch(() => null)))"
+            )
         if theme == "dark":
             _keep_screenshot(page, name, "dark")
         bad += _serious(_axe(page, None if theme == "light" else AXE_COLOUR_RULES), theme)
